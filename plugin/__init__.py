@@ -1,0 +1,1 @@
+"""UAV Coverage Planner: the method (``core``) and its QGIS Processing front end (``processing``)."""

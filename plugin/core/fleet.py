@@ -1,0 +1,62 @@
+"""The UAV team: speeds, batteries, operators and the cumulative setup time of eq. 7.
+
+Times are seconds, speeds metres per second. UAV ``k`` (1-based) is the k-th launched; with
+``O`` operators its launch waits ``d_k = t_s·ceil(k/O)`` (eq. 7).
+"""
+
+from dataclasses import dataclass
+from math import ceil, isfinite
+
+from .errors import PlanningError
+from .text import tr
+
+
+@dataclass(frozen=True)
+class Uav:
+    name: str
+    speed_ms: float
+    """V^k: ground speed along every edge, m/s."""
+    max_flight_s: float
+    """L_k: battery endurance, seconds of flight (setup excluded, eq. 8)."""
+
+
+@dataclass(frozen=True)
+class Fleet:
+    uavs: tuple[Uav, ...]
+    """In launch order: ``uavs[k-1]`` is UAV k."""
+    operators: int
+    setup_time_s: float
+
+    def __post_init__(self):
+        if not self.uavs:
+            raise PlanningError(tr("The fleet is empty: give at least one UAV."), "MAX_UAVS")
+        if self.operators < 1:
+            raise PlanningError(tr("OPERATORS must be at least 1 (the people preparing UAVs)."), "OPERATORS")
+        if not isfinite(self.setup_time_s) or self.setup_time_s < 0:
+            raise PlanningError(tr("SETUP_TIME must be zero or more minutes."), "SETUP_TIME")
+        for uav in self.uavs:
+            if not isfinite(uav.speed_ms) or uav.speed_ms <= 0:
+                raise PlanningError(
+                    tr("Speed of {name} must be more than 0 m/s.").format(name=uav.name), "SPEED")
+            if not isfinite(uav.max_flight_s) or uav.max_flight_s <= 0:
+                raise PlanningError(
+                    tr("Maximum flight time of {name} must be more than 0 min.").format(name=uav.name),
+                    "MAX_FLIGHT_TIME")
+
+    @property
+    def size(self) -> int:
+        """M: the number of UAVs available."""
+        return len(self.uavs)
+
+    def setup_delay(self, k: int) -> float:
+        """d_k = t_s·ceil(k/O) for the k-th launched UAV (eq. 7), seconds."""
+        return self.setup_time_s * ceil(k / self.operators)
+
+    @classmethod
+    def uniform(cls, count: int, speed_ms: float, max_flight_s: float, operators: int,
+                setup_time_s: float) -> "Fleet":
+        """``count`` identical UAVs named "UAV 1" … "UAV M"."""
+        if count < 1:
+            raise PlanningError(tr("MAX_UAVS must be at least 1."), "MAX_UAVS")
+        uavs = tuple(Uav(f"UAV {k}", speed_ms, max_flight_s) for k in range(1, count + 1))
+        return cls(uavs, operators, setup_time_s)

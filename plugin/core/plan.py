@@ -1,0 +1,85 @@
+"""A mission plan: who flies which rows in which order, and when (the result of §3.2).
+
+Pure data, metres and seconds. The launch schedule follows eq. 7: the operators start
+preparing at t = 0, UAV k (the k-th launched) takes off at ``d_k`` and lands at ``d_k`` plus
+its flight time; the mission time is the latest landing (the ``V`` of eqs. 5–6).
+"""
+
+from dataclasses import dataclass
+
+from .fleet import Uav
+from .rows import Point
+
+BASE = "base"
+ROW_START = "row_start"
+ROW_END = "row_end"
+
+
+@dataclass(frozen=True)
+class Waypoint:
+    kind: str
+    """``"base"``, ``"row_start"`` (camera on) or ``"row_end"`` (camera off)."""
+    xy: Point
+    row_id: int | None
+    eta_s: float
+    """Seconds from mission start (t = 0 when the operators begin the first setup)."""
+
+
+@dataclass(frozen=True)
+class RowVisit:
+    row_id: int
+    reversed: bool
+    """True when flown from the row's ``end`` (odd node) to its ``start`` (even node)."""
+
+
+@dataclass(frozen=True)
+class UavRoute:
+    launch_order: int
+    """k: this UAV is the k-th launched (1-based)."""
+    uav: Uav
+    operator: int
+    """Which operator (1..O) prepares it: ``(k - 1) mod O + 1``."""
+    setup_start_s: float
+    """When its operator starts preparing it: ``t_s·(ceil(k/O) − 1)``."""
+    setup_delay_s: float
+    """d_k = t_s·ceil(k/O): take-off time (eq. 7)."""
+    flight_time_s: float
+    """Σ C_ij / V^k over the route (the flight part of eq. 6; bounded by L_k in eq. 8)."""
+    length_m: float
+    rows: tuple[RowVisit, ...]
+    waypoints: tuple[Waypoint, ...]
+    """Base, then a start and an end for each row in flight order, then base again."""
+
+    @property
+    def launch_s(self) -> float:
+        return self.setup_delay_s
+
+    @property
+    def land_s(self) -> float:
+        """T_k of eq. 6: setup delay plus flight time."""
+        return self.setup_delay_s + self.flight_time_s
+
+    @property
+    def battery_fraction(self) -> float:
+        return self.flight_time_s / self.uav.max_flight_s
+
+
+@dataclass(frozen=True)
+class MissionPlan:
+    base: Point
+    routes: tuple[UavRoute, ...]
+    """Launched UAVs only, in launch order."""
+    status: str
+    """``"optimal"``, ``"time limit"`` (best plan found, not proven) or ``"feasible"``."""
+    gap: float | None
+    """Relative gap between the plan and the proven lower bound (0 when optimal)."""
+    lower_bound_s: float | None
+    """A proven lower bound on the mission time, seconds, when the solver gives one."""
+
+    @property
+    def mission_time_s(self) -> float:
+        return max((route.land_s for route in self.routes), default=0.0)
+
+    @property
+    def uavs_used(self) -> int:
+        return len(self.routes)

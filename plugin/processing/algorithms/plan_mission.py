@@ -1,0 +1,144 @@
+"""``uavcoverage:planmission``: rows (eqs. 1–4), then the routing MILP (eqs. 5–16), then layers.
+
+The main job of the plugin. Work happens in the core; this file reads parameters, hands the core
+plain values in a local metric frame, and writes the plan back in the layer's CRS. Nothing is
+written until the plan exists and has passed the independent check, so a failure never leaves a
+half-written output.
+"""
+
+from qgis.core import (
+    QgsFeature,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingOutputString,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterPoint,
+)
+
+from ...core.text import tr, tr_noop
+from ...dependencies import GEOMETRY, SOLVERS
+from .. import engine
+from ..base import FeedbackProgress, UavAlgorithm
+from ..compat import FAST_INSERT, SOURCE_LINE, SOURCE_POINT, WKB_LINESTRING, WKB_LINESTRING_Z, WKB_POINT_Z
+from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, WAYPOINT_FIELDS, make_fields
+from ..fleet_parameters import BALANCING, SOLVERS as SOLVER_NAMES, add_fleet_parameters, read_fleet
+from ..qgis_io import to_qgis_line, to_qgis_point
+from ..row_parameters import add_row_parameters, compute_rows, row_attributes
+
+MINUTE = 60.0
+
+
+def _minutes(seconds: float) -> float:
+    return round(seconds / MINUTE, 4)
+
+
+class PlanMissionAlgorithm(UavAlgorithm):
+    algorithm_id = "planmission"
+    title = tr_noop("Plan multi-UAV coverage mission")
+    summary = tr_noop(
+        "Plans a minimum-time coverage mission for a team of camera UAVs (Avellar et al. 2015): sweep rows from the "
+        "camera, altitude and overlap (eqs. 1–4), then the routing MILP of eqs. 5–16 decides how many UAVs to launch "
+        "and which rows each flies, in which order and direction, given the operators' cumulative setup time "
+        "t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, waypoints with times from mission "
+        "start, and the rows with the UAV that flies them.")
+    requirements = GEOMETRY + SOLVERS
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
+        add_row_parameters(self)
+        self.add(QgsProcessingParameterPoint("BASE", tr("Launch point (base)")),
+                 tr("Where the UAVs take off and land (graph node 1). Pick it on the map or type 'x,y [EPSG:code]'."))
+        add_fleet_parameters(self)
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
+                 tr("One 3-D line per launched UAV at flight altitude, base to base: launch order, name, setup, "
+                    "launch, flight and landing minutes from mission start, length, rows and battery use."))
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_WAYPOINTS", tr("Waypoints"), SOURCE_POINT),
+                 tr("Every turn point in flight order: UAV, sequence, kind (base, row_start = camera on, row_end = "
+                    "camera off), row, altitude and time from mission start."))
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
+                 tr("The coverage rows with the UAV that flies each, its place in that UAV's route and the "
+                    "direction (forward = node_a to node_b)."))
+        self.addOutput(QgsProcessingOutputNumber("MISSION_TIME", tr("Mission time (min)")))
+        self.addOutput(QgsProcessingOutputNumber("UAVS_USED", tr("UAVs launched")))
+        self.addOutput(QgsProcessingOutputString("SOLVER_STATUS", tr("Solver status")))
+        self.addOutput(QgsProcessingOutputNumber("GAP", tr("Optimality gap (%)")))
+
+    def solve_options(self, parameters, context):
+        solver = SOLVER_NAMES[self.parameterAsEnum(parameters, "SOLVER", context)]
+        if solver not in engine.solvers.available_solvers():
+            raise QgsProcessingException(tr("SOLVER: {solver} is not available here; choose CBC, or install "
+                                            "highspy for HiGHS.").format(solver=solver))
+        return engine.solve.SolveOptions(
+            avoid_diagonals=self.parameterAsBool(parameters, "AVOID_DIAGONALS", context),
+            balancing=BALANCING[self.parameterAsEnum(parameters, "BALANCING", context)],
+            solver=solver,
+            time_limit_s=self.parameterAsDouble(parameters, "TIME_LIMIT", context),
+            mip_gap=self.parameterAsDouble(parameters, "MIP_GAP", context) / 100.0,
+        )
+
+    def execute(self, parameters, context, feedback):
+        feedback.pushInfo(tr("Laying out the coverage rows (eqs. 1–4)…"))
+        settings, area_rows = compute_rows(self, parameters, context, feedback)
+        frame, rows = area_rows.frame, area_rows.decomposition.rows
+        base_point = self.parameterAsPoint(parameters, "BASE", context, area_rows.source_crs)
+        base = frame.point_to_local((base_point.x(), base_point.y()))
+        fleet = read_fleet(self, parameters, context)
+        options = self.solve_options(parameters, context)
+        feedback.pushInfo(tr("{rows} rows; solving the routing problem for up to {uavs} UAVs…").format(
+            rows=len(rows), uavs=fleet.size))
+        plan = engine.solve.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0))
+        report = engine.validate.validate_plan(plan, rows, fleet)
+        if not report.ok:
+            raise QgsProcessingException(tr("The plan failed its independent check: {problems}").format(
+                problems="; ".join(report.problems)))
+        outputs = self.write_outputs(parameters, context, area_rows, settings.altitude_m, plan)
+        self.report_plan(feedback, plan)
+        outputs.update({
+            "MISSION_TIME": _minutes(plan.mission_time_s),
+            "UAVS_USED": plan.uavs_used,
+            "SOLVER_STATUS": plan.status,
+            "GAP": None if plan.gap is None else round(100.0 * plan.gap, 4),
+        })
+        return outputs
+
+    def write_outputs(self, parameters, context, area_rows, altitude, plan) -> dict:
+        crs, frame = area_rows.source_crs, area_rows.frame
+        route_fields, waypoint_fields = make_fields(ROUTE_FIELDS), make_fields(WAYPOINT_FIELDS)
+        row_fields = make_fields(PLANNED_ROW_FIELDS)
+        routes, routes_id = self.parameterAsSink(parameters, "OUTPUT_ROUTES", context, route_fields,
+                                                 WKB_LINESTRING_Z, crs)
+        waypoints, waypoints_id = self.parameterAsSink(parameters, "OUTPUT_WAYPOINTS", context, waypoint_fields,
+                                                       WKB_POINT_Z, crs)
+        rows_sink, rows_id = self.parameterAsSink(parameters, "OUTPUT_ROWS", context, row_fields,
+                                                  WKB_LINESTRING, crs)
+        visits = {}
+        for route in plan.routes:
+            feature = QgsFeature(route_fields)
+            feature.setGeometry(to_qgis_line(frame, [wp.xy for wp in route.waypoints], altitude))
+            feature.setAttributes([route.launch_order, route.uav.name, _minutes(route.setup_delay_s),
+                                   _minutes(route.launch_s), _minutes(route.flight_time_s), _minutes(route.land_s),
+                                   round(route.length_m, 3), len(route.rows), round(100 * route.battery_fraction, 2)])
+            routes.addFeature(feature, FAST_INSERT)
+            for seq, wp in enumerate(route.waypoints, start=1):
+                point = QgsFeature(waypoint_fields)
+                point.setGeometry(to_qgis_point(frame, wp.xy, altitude))
+                point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, altitude, _minutes(wp.eta_s)])
+                waypoints.addFeature(point, FAST_INSERT)
+            for order, visit in enumerate(route.rows, start=1):
+                visits[visit.row_id] = (route.launch_order, order, "reversed" if visit.reversed else "forward")
+        for row in area_rows.decomposition.rows:
+            feature = QgsFeature(row_fields)
+            feature.setGeometry(to_qgis_line(frame, (row.start, row.end)))
+            feature.setAttributes(row_attributes(row, area_rows) + list(visits[row.row_id]))
+            rows_sink.addFeature(feature, FAST_INSERT)
+        return {"OUTPUT_ROUTES": routes_id, "OUTPUT_WAYPOINTS": waypoints_id, "OUTPUT_ROWS": rows_id}
+
+    @staticmethod
+    def report_plan(feedback, plan) -> None:
+        feedback.pushInfo(tr("Mission time {minutes:.2f} min with {count} UAV(s); solver status: {status}.").format(
+            minutes=plan.mission_time_s / MINUTE, count=plan.uavs_used, status=plan.status))
+        for route in plan.routes:
+            feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, "
+                                 "lands {land:.1f} min, battery {battery:.0f} %.").format(
+                k=route.launch_order, name=route.uav.name, rows=len(route.rows), launch=route.launch_s / MINUTE,
+                flight=route.flight_time_s / MINUTE, land=route.land_s / MINUTE,
+                battery=100 * route.battery_fraction))

@@ -1,0 +1,114 @@
+"""What every algorithm of the provider shares: naming, icon, help text, dependency checks, errors.
+
+Subclasses declare ``algorithm_id``, ``title``, ``summary`` and ``requirements``, add parameters with
+:meth:`UavAlgorithm.add`, and implement :meth:`UavAlgorithm.execute`. Errors the core raises in
+words (:class:`PlanningError`) reach the user as a ``QgsProcessingException`` with that text,
+never as a traceback.
+"""
+
+import os
+
+from qgis.core import QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterNumber
+from qgis.PyQt.QtGui import QIcon
+
+from ..core.errors import PlanningError, SolveCancelled
+from ..core.text import tr
+from ..dependencies import GEOMETRY, missing_message
+from .compat import FLAG_ADVANCED
+
+ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                         "resources", "icon.svg")
+
+
+class FeedbackProgress:
+    """The core's :class:`~..core.progress.Progress` on top of a ``QgsProcessingFeedback``."""
+
+    def __init__(self, feedback, start: float = 0.0, end: float = 100.0):
+        self.feedback = feedback
+        self.start = start
+        self.end = end
+        self._last_message = ""
+
+    def is_canceled(self) -> bool:
+        return bool(self.feedback is not None and self.feedback.isCanceled())
+
+    def report(self, fraction: float, message: str = "") -> None:
+        if self.feedback is None:
+            return
+        fraction = min(1.0, max(0.0, fraction))
+        self.feedback.setProgress(self.start + (self.end - self.start) * fraction)
+        if message and message != self._last_message:
+            self._last_message = message
+            self.feedback.pushInfo(message)
+
+
+class UavAlgorithm(QgsProcessingAlgorithm):
+    algorithm_id = ""
+    title = ""
+    summary = ""
+    requirements = GEOMETRY
+
+    def name(self):
+        return self.algorithm_id
+
+    def displayName(self):  # noqa: N802 (QGIS API)
+        return tr(self.title)
+
+    def createInstance(self):  # noqa: N802 (QGIS API)
+        return type(self)()
+
+    def icon(self):
+        return QIcon(ICON_PATH)
+
+    def shortHelpString(self):  # noqa: N802 (QGIS API)
+        lines = [tr(self.summary), ""]
+        for param in self.parameterDefinitions():
+            if param.help():
+                lines.append(f"<b>{param.description()}</b> ({param.name()}): {param.help()}")
+        missing = missing_message(self.requirements)
+        if missing:
+            lines += ["", f"<b>{missing}</b>"]
+        return "<br>".join(lines)
+
+    def canExecute(self):  # noqa: N802 (QGIS API)
+        missing = missing_message(self.requirements)
+        return (False, missing) if missing else (True, "")
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802 (QGIS API)
+        """Out-of-range numbers get a message naming the parameter and the allowed range."""
+        for param in self.parameterDefinitions():
+            if not isinstance(param, QgsProcessingParameterNumber) or parameters.get(param.name()) in (None, ""):
+                continue
+            try:
+                value = float(parameters[param.name()])
+            except (TypeError, ValueError):
+                continue
+            if value < param.minimum():
+                return False, tr("{label} ({name}) must be at least {limit:g}; it is {value:g}.").format(
+                    label=param.description(), name=param.name(), limit=param.minimum(), value=value)
+            if value > param.maximum():
+                return False, tr("{label} ({name}) must be at most {limit:g}; it is {value:g}.").format(
+                    label=param.description(), name=param.name(), limit=param.maximum(), value=value)
+        return super().checkParameterValues(parameters, context)
+
+    def add(self, param, help_text: str, advanced: bool = False):
+        """Add ``param`` with its help text (shown in the dialog and in ``qgis_process help``)."""
+        param.setHelp(help_text)
+        if advanced:
+            param.setFlags(param.flags() | FLAG_ADVANCED)
+        self.addParameter(param)
+        return param
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS API)
+        missing = missing_message(self.requirements)
+        if missing:
+            raise QgsProcessingException(missing)
+        try:
+            return self.execute(parameters, context, feedback)
+        except SolveCancelled:
+            raise QgsProcessingException(tr("Canceled by user.")) from None
+        except PlanningError as error:
+            raise QgsProcessingException(str(error)) from None
+
+    def execute(self, parameters, context, feedback) -> dict:
+        raise NotImplementedError

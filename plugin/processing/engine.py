@@ -1,0 +1,26 @@
+"""The core modules that need third-party packages, imported once when the plugin loads.
+
+Two reasons for one guarded place: a missing package (shapely, pyproj, pulp, highspy) must not
+stop QGIS from loading the provider — the algorithms then explain what to install through
+``canExecute`` — and pulp must be imported at module level, never first inside
+``processAlgorithm``, or GeoPackage outputs of that run are never committed (pulp keeps
+exceptions whose tracebacks hold the importing frame, and with it the sinks, alive).
+Only ``str(error)`` of an import failure is kept, for the same reason.
+"""
+
+try:
+    from ..core import area, crs, decomposition
+
+    GEOMETRY_ERROR = None
+except ImportError as error:
+    area = crs = decomposition = None
+    GEOMETRY_ERROR = str(error)
+
+try:
+    from ..core import solve, solvers, validate
+
+    solvers.silence_highs_banner()
+    SOLVER_ERROR = None
+except ImportError as error:
+    solve = solvers = validate = None
+    SOLVER_ERROR = str(error)

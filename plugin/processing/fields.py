@@ -1,0 +1,24 @@
+"""Attribute tables of the output layers, declared once (name, type) and built into QgsFields."""
+
+from qgis.core import QgsField, QgsFields
+
+from .compat import FIELD_DOUBLE, FIELD_INT, FIELD_STRING
+
+INT, DOUBLE, STRING = FIELD_INT, FIELD_DOUBLE, FIELD_STRING
+
+ROW_FIELDS = (("row_id", INT), ("node_a", INT), ("node_b", INT), ("line", INT), ("length_m", DOUBLE),
+              ("spacing_m", DOUBLE), ("photos", INT))
+
+
+def make_fields(spec) -> QgsFields:
+    fields = QgsFields()
+    for name, kind in spec:
+        fields.append(QgsField(name, kind))
+    return fields
+
+ROUTE_FIELDS = (("uav", INT), ("name", STRING), ("setup_min", DOUBLE), ("launch_min", DOUBLE),
+                ("flight_min", DOUBLE), ("land_min", DOUBLE), ("length_m", DOUBLE), ("rows", INT),
+                ("battery_pct", DOUBLE))
+WAYPOINT_FIELDS = (("uav", INT), ("seq", INT), ("kind", STRING), ("row_id", INT), ("alt_m", DOUBLE),
+                   ("eta_min", DOUBLE))
+PLANNED_ROW_FIELDS = ROW_FIELDS + (("uav", INT), ("visit", INT), ("direction", STRING))

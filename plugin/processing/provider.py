@@ -1,0 +1,36 @@
+"""The Processing provider ``uavcoverage``: one entry in the toolbox, the modeler and qgis_process."""
+
+import os
+
+from qgis.core import QgsProcessingProvider
+from qgis.PyQt.QtGui import QIcon
+
+from ..core.text import tr
+from ..metadata import plugin_version
+from .base import ICON_PATH
+
+
+class UavCoverageProvider(QgsProcessingProvider):
+    def id(self):
+        return "uavcoverage"
+
+    def name(self):
+        return tr("UAV Coverage Planner")
+
+    def longName(self):  # noqa: N802 (QGIS API)
+        return tr("UAV Coverage Planner {version}").format(version=self.versionInfo())
+
+    def versionInfo(self):  # noqa: N802 (QGIS API)
+        return plugin_version()
+
+    def icon(self):
+        return QIcon(ICON_PATH)
+
+    def svgIconPath(self):  # noqa: N802 (QGIS API)
+        return ICON_PATH if os.path.isfile(ICON_PATH) else super().svgIconPath()
+
+    def loadAlgorithms(self):  # noqa: N802 (QGIS API)
+        from .algorithms import ALGORITHMS
+
+        for algorithm in ALGORITHMS:
+            self.addAlgorithm(algorithm())

@@ -1,0 +1,53 @@
+"""Crossing between QGIS and the core: features → shapely geometries, shapely → QgsGeometry, CRS text."""
+
+from qgis.core import QgsFeatureRequest, QgsGeometry, QgsLineString, QgsPoint
+
+from ..core.errors import PlanningError
+from ..core.text import tr
+from . import engine
+
+
+def to_shapely(geometry: QgsGeometry):
+    """A QgsGeometry as a 2-D shapely geometry (curves segmentised), or None when null/empty."""
+    if geometry is None or geometry.isNull() or geometry.isEmpty():
+        return None
+    abstract = geometry.constGet()
+    if abstract.hasCurvedSegments():
+        geometry = QgsGeometry(abstract.segmentize())
+    return engine.area.from_wkb(bytes(geometry.asWkb()))
+
+
+def source_geometries(source, parameter: str, feedback=None) -> list:
+    """Shapely geometries of every feature of ``source`` (a QgsProcessingFeatureSource)."""
+    if source is None:
+        raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter), parameter)
+    request = QgsFeatureRequest().setNoAttributes()
+    geometries = []
+    for feature in source.getFeatures(request):
+        if feedback is not None and feedback.isCanceled():
+            break
+        geometries.append(to_shapely(feature.geometry()))
+    if not geometries:
+        raise PlanningError(
+            tr("{parameter} has no features (or none selected while 'Selected features only' is on). "
+               "Give a layer with at least one polygon.").format(parameter=parameter), parameter)
+    return geometries
+
+
+def crs_text(crs) -> str:
+    """What the core's pyproj frame understands: the EPSG code when there is one, else WKT."""
+    authid = crs.authid()
+    return authid if authid.upper().startswith("EPSG:") else crs.toWkt()
+
+
+def to_qgis_line(frame, local_points, z: float | None = None) -> QgsGeometry:
+    """A line through ``local_points`` (metres, local frame) in the layer's CRS, at height ``z`` if given."""
+    points = [frame.point_to_source(p) for p in local_points]
+    if z is None:
+        return QgsGeometry(QgsLineString([QgsPoint(x, y) for x, y in points]))
+    return QgsGeometry(QgsLineString([QgsPoint(x, y, z) for x, y in points]))
+
+
+def to_qgis_point(frame, local_xy, z: float | None = None) -> QgsGeometry:
+    x, y = frame.point_to_source(local_xy)
+    return QgsGeometry(QgsPoint(x, y) if z is None else QgsPoint(x, y, z))

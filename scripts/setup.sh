@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Idempotent set-up for `make demo` / `make test` on Debian 12:
+#   1. QGIS from Debian's packages when /usr/bin/python3 cannot import qgis.core (as root; else say what to install);
+#   2. .venv built from the QGIS Python with --system-site-packages;
+#   3. the pinned Python dependencies (numpy kept below 2 for the system GDAL).
+# Quick when already done: each step checks before it acts.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEBIAN_PACKAGES="qgis python3-qgis qgis-providers python3-venv python3-pip qttools5-dev-tools"
+QGIS_PYTHON=/usr/bin/python3
+
+missing_packages() {
+    local missing=""
+    for pkg in $DEBIAN_PACKAGES; do
+        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "ok installed" || missing="$missing $pkg"
+    done
+    echo "$missing"
+}
+
+if ! "$QGIS_PYTHON" -c "import qgis.core" >/dev/null 2>&1 || [ -n "$(missing_packages)" ]; then
+    need="$(missing_packages)"
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "QGIS (or a tool the tests need) is missing. As root, run:" >&2
+        echo "    apt-get update && apt-get install -y$need" >&2
+        exit 1
+    fi
+    echo "Installing from Debian packages:$need"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $need >/dev/null
+fi
+
+stamp=.venv/.requirements-dev.stamp
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import qgis.core" >/dev/null 2>&1; then
+    rm -rf .venv
+    "$QGIS_PYTHON" -m venv --system-site-packages .venv
+fi
+if [ ! -f "$stamp" ] || [ requirements-dev.txt -nt "$stamp" ]; then
+    .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements-dev.txt
+    touch "$stamp"
+fi
