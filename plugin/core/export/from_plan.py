@@ -1,0 +1,40 @@
+"""Export records straight from a :class:`~..plan.MissionPlan` (used when ``planmission`` writes KML itself).
+
+The plan is in the local metric frame; ``to_wgs84`` maps a local (x, y) to (lon, lat). Minutes and
+percent are the user's units; the numbers are the plan's own (already checked by the validator).
+"""
+
+from collections.abc import Callable
+
+from shapely.geometry.base import BaseGeometry
+
+from ..palette import uav_color
+from ..plan import MissionPlan
+from .records import ExportMission, ExportRoute, ExportWaypoint
+
+MINUTE = 60.0
+
+
+def area_rings(area: BaseGeometry, to_wgs84: Callable) -> tuple:
+    """Outer ring and holes of the area's largest polygon, in lon/lat (the KML outline)."""
+    polygons = getattr(area, "geoms", [area])
+    largest = max(polygons, key=lambda polygon: polygon.area)
+    rings = [largest.exterior, *largest.interiors]
+    return tuple(tuple(to_wgs84(xy) for xy in ring.coords) for ring in rings)
+
+
+def mission_from_plan(plan: MissionPlan, to_wgs84: Callable, altitude_m: float, title: str,
+                      area: BaseGeometry | None = None, trigger_distance_m: float | None = None) -> ExportMission:
+    routes = []
+    for route in plan.routes:
+        waypoints = tuple(
+            ExportWaypoint(seq, *to_wgs84(wp.xy), altitude_m, wp.kind, wp.row_id, wp.eta_s / MINUTE)
+            for seq, wp in enumerate(route.waypoints, start=1))
+        routes.append(ExportRoute(route.launch_order, route.uav.name, uav_color(route.launch_order), waypoints,
+                                  route.launch_s / MINUTE, route.land_s / MINUTE, route.flight_time_s / MINUTE,
+                                  100.0 * route.battery_fraction, route.length_m))
+    speeds = {route.uav.speed_ms for route in plan.routes}
+    return ExportMission(title=title, base=to_wgs84(plan.base), routes=tuple(routes),
+                         area_rings=area_rings(area, to_wgs84) if area is not None else (),
+                         trigger_distance_m=trigger_distance_m,
+                         cruise_speed_ms=speeds.pop() if len(speeds) == 1 else None)

@@ -1,0 +1,202 @@
+"""KML 2.2 and KMZ for Google Earth: the plan of §3.2 drawn as one folder per launched UAV.
+
+Each folder holds the UAV's closed tour (base → rows → base) as a line and its waypoints as points, at
+their altitude above the launch point (``relativeToGround``), in the UAV's colour. The survey area and the
+base sit outside the folders, on the ground.
+"""
+
+import os
+import xml.etree.ElementTree as ET
+import zipfile
+from collections.abc import Iterable
+from pathlib import Path
+from typing import BinaryIO
+
+from ..palette import kml_color
+from ..plan import ROW_END, ROW_START
+from ..text import tr
+from .records import (
+    ExportMission,
+    ExportRoute,
+    ExportWaypoint,
+    LonLat,
+    write_atomically,
+)
+
+NS = "http://www.opengis.net/kml/2.2"
+ET.register_namespace("", NS)
+
+FLIGHT_ALTITUDE_MODE = "relativeToGround"
+GROUND_ALTITUDE_MODE = "clampToGround"
+ROUTE_WIDTH = "3"
+AREA_WIDTH = "2"
+AREA_COLOR = "#ffffff"
+WAYPOINT_ICON = "http://maps.google.com/mapfiles/kml/shapes/placemark_circle.png"
+BASE_ICON = "http://maps.google.com/mapfiles/kml/shapes/airports.png"
+BASE_STYLE = "base"
+AREA_STYLE = "area"
+KMZ_DOCUMENT = "doc.kml"
+
+Coordinate = tuple[float, float, float]
+
+
+def _sub(parent: ET.Element, tag: str, text: str | None = None, **attrib: str) -> ET.Element:
+    element = ET.SubElement(parent, f"{{{NS}}}{tag}", attrib)
+    element.text = text
+    return element
+
+
+def _coordinates(points: Iterable[Coordinate]) -> str:
+    """KML's ``lon,lat,alt`` tuples: 8 decimals of a degree (about 1 mm), altitude to the millimetre."""
+    return " ".join(f"{lon:.8f},{lat:.8f},{alt:.3f}" for lon, lat, alt in points)
+
+
+def _style_id(route: ExportRoute) -> str:
+    return f"uav{route.uav}"
+
+
+def _add_styles(document: ET.Element, mission: ExportMission) -> None:
+    """One shared style per UAV (``uav<k>``), one for the base and one for the area."""
+    for route in mission.routes:
+        colour = kml_color(route.color)
+        style = _sub(document, "Style", id=_style_id(route))
+        icon_style = _sub(style, "IconStyle")
+        _sub(icon_style, "color", colour)
+        _sub(icon_style, "scale", "0.8")
+        _sub(_sub(icon_style, "Icon"), "href", WAYPOINT_ICON)
+        label_style = _sub(style, "LabelStyle")
+        _sub(label_style, "color", colour)
+        _sub(label_style, "scale", "0.7")
+        line_style = _sub(style, "LineStyle")
+        _sub(line_style, "color", colour)
+        _sub(line_style, "width", ROUTE_WIDTH)
+    base = _sub(document, "Style", id=BASE_STYLE)
+    base_icon = _sub(base, "IconStyle")
+    _sub(base_icon, "scale", "1.2")
+    _sub(_sub(base_icon, "Icon"), "href", BASE_ICON)
+    area = _sub(document, "Style", id=AREA_STYLE)
+    area_line = _sub(area, "LineStyle")
+    _sub(area_line, "color", kml_color(AREA_COLOR))
+    _sub(area_line, "width", AREA_WIDTH)
+    area_fill = _sub(area, "PolyStyle")
+    _sub(area_fill, "fill", "0")
+    _sub(area_fill, "outline", "1")
+
+
+def _placemark(parent: ET.Element, name: str, style: str, description: str | None = None) -> ET.Element:
+    placemark = _sub(parent, "Placemark")
+    _sub(placemark, "name", name)
+    if description is not None:
+        _sub(placemark, "description", description)
+    _sub(placemark, "styleUrl", f"#{style}")
+    return placemark
+
+
+def _route_description(route: ExportRoute) -> str:
+    """HTML lines (escaped by the XML writer, as KML allows) with the schedule of eqs. 6–8."""
+    rows = ", ".join(str(row_id) for row_id in route.row_ids)
+    return "<br>".join((
+        tr("Launch: {minutes:.1f} min after the start of the mission").format(minutes=route.launch_min),
+        tr("Landing: {minutes:.1f} min").format(minutes=route.land_min),
+        tr("Flight time: {minutes:.1f} min").format(minutes=route.flight_min),
+        tr("Battery use: {percent:.0f} %").format(percent=route.battery_pct),
+        tr("Length: {km:.2f} km").format(km=route.length_m / 1000),
+        tr("Rows in flight order: {rows}").format(rows=rows),
+    ))
+
+
+def _waypoint_description(waypoint: ExportWaypoint) -> str:
+    if waypoint.kind == ROW_START:
+        what = tr("Row {row} start, camera on").format(row=waypoint.row_id)
+    elif waypoint.kind == ROW_END:
+        what = tr("Row {row} end, camera off").format(row=waypoint.row_id)
+    else:
+        what = tr("Base")
+    return "<br>".join((
+        what,
+        tr("ETA: {minutes:.1f} min").format(minutes=waypoint.eta_min),
+        tr("Altitude: {metres:.1f} m above the launch point").format(metres=waypoint.alt_m),
+    ))
+
+
+def _flight_geometry(placemark: ET.Element, tag: str, points: Iterable[Coordinate], extrude: bool) -> None:
+    geometry = _sub(placemark, tag)
+    _sub(geometry, "extrude", "1" if extrude else "0")
+    if tag == "LineString":
+        _sub(geometry, "tessellate", "0")
+    _sub(geometry, "altitudeMode", FLIGHT_ALTITUDE_MODE)
+    _sub(geometry, "coordinates", _coordinates(points))
+
+
+def _add_route_folder(document: ET.Element, route: ExportRoute, extrude: bool) -> None:
+    folder = _sub(document, "Folder")
+    _sub(folder, "name", tr("UAV {k} — {name}").format(k=route.uav, name=route.name))
+    style = _style_id(route)
+    line = _placemark(folder, tr("Route of {name}").format(name=route.name), style, _route_description(route))
+    _flight_geometry(line, "LineString", ((w.lon, w.lat, w.alt_m) for w in route.waypoints), extrude)
+    for waypoint in route.waypoints:
+        point = _placemark(folder, str(waypoint.seq), style, _waypoint_description(waypoint))
+        _flight_geometry(point, "Point", [(waypoint.lon, waypoint.lat, waypoint.alt_m)], extrude)
+
+
+def _closed(ring: tuple[LonLat, ...]) -> tuple[LonLat, ...]:
+    return ring if ring[0] == ring[-1] else ring + ring[:1]
+
+
+def _add_area(document: ET.Element, rings: tuple[tuple[LonLat, ...], ...]) -> None:
+    """The area outline on the ground: ``rings[0]`` as the outer boundary, the others as holes."""
+    polygon = _sub(_placemark(document, tr("Survey area"), AREA_STYLE), "Polygon")
+    _sub(polygon, "tessellate", "1")
+    _sub(polygon, "altitudeMode", GROUND_ALTITUDE_MODE)
+    for index, ring in enumerate(rings):
+        boundary = _sub(polygon, "outerBoundaryIs" if index == 0 else "innerBoundaryIs")
+        _sub(_sub(boundary, "LinearRing"), "coordinates",
+             _coordinates((lon, lat, 0.0) for lon, lat in _closed(ring)))
+
+
+def _add_base(document: ET.Element, base: LonLat) -> None:
+    point = _sub(_placemark(document, tr("Base"), BASE_STYLE), "Point")
+    _sub(point, "altitudeMode", GROUND_ALTITUDE_MODE)
+    _sub(point, "coordinates", _coordinates([(base[0], base[1], 0.0)]))
+
+
+def build_kml(mission: ExportMission, extrude: bool = False) -> ET.Element:
+    """The ``<kml>`` element of the whole mission (see :func:`write_kml`)."""
+    root = ET.Element(f"{{{NS}}}kml")
+    document = _sub(root, "Document")
+    _sub(document, "name", mission.title)
+    mission_min = max((route.land_min for route in mission.routes), default=0.0)
+    summary = tr("{count} UAV(s), mission time {minutes:.1f} min. UAV Coverage Planner.")
+    _sub(document, "description", summary.format(count=len(mission.routes), minutes=mission_min))
+    _add_styles(document, mission)
+    if mission.area_rings:
+        _add_area(document, mission.area_rings)
+    _add_base(document, mission.base)
+    for route in mission.routes:
+        _add_route_folder(document, route, extrude)
+    ET.indent(root)
+    return root
+
+
+def _kml_bytes(root: ET.Element) -> bytes:
+    return ET.tostring(root, encoding="UTF-8", xml_declaration=True) + b"\n"
+
+
+def _write_kml_stream(stream: BinaryIO, root: ET.Element) -> None:
+    stream.write(_kml_bytes(root))
+
+
+def _write_kmz_stream(stream: BinaryIO, root: ET.Element) -> None:
+    with zipfile.ZipFile(stream, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        archive.writestr(KMZ_DOCUMENT, _kml_bytes(root))
+
+
+def write_kml(mission: ExportMission, path: str | os.PathLike, extrude: bool = False) -> None:
+    """Write the mission as KML 2.2, or as KMZ (``doc.kml`` zipped, deflated) when ``path`` ends in ``.kmz``.
+
+    ``extrude`` draws a wall from the flight path down to the ground, which helps judge height in 3D.
+    The file appears only once complete (:func:`.records.write_atomically`).
+    """
+    root = build_kml(mission, extrude)
+    write = _write_kmz_stream if Path(path).suffix.lower() == ".kmz" else _write_kml_stream
+    write_atomically(path, lambda stream: write(stream, root))

@@ -1,0 +1,46 @@
+"""MAVLink plain-text missions (``QGC WPL 110``, ``.waypoints``), read by Mission Planner and QGroundControl.
+
+The same item sequence as the ``.plan`` (:func:`.qgc_plan.mission_items`), after the home item 0. Each
+line is ``INDEX CURRENT FRAME COMMAND P1 P2 P3 P4 LAT LON ALT AUTOCONTINUE`` separated by tabs.
+"""
+
+import os
+
+from .qgc_plan import NAV_WAYPOINT, MissionItem, mission_items
+from .records import ExportMission, ExportRoute, write_atomically
+
+HEADER = "QGC WPL 110"
+FRAME_GLOBAL = 0
+"""Frame of the home item (absolute) and of DO commands, which carry no position, so no frame applies."""
+FRAME_GLOBAL_RELATIVE_ALT = 3
+"""Frame of the navigation items: altitude above home."""
+
+
+def _line(index: int, current: bool, frame: int, command: int, params: tuple[float | None, ...]) -> str:
+    """One tab-separated item; a NaN param (``None``) is written 0, as the text format has no "unchanged"."""
+    values = "\t".join(f"{0.0 if value is None else value:.8f}" for value in params)
+    return f"{index}\t{int(current)}\t{frame}\t{command}\t{values}\t1"
+
+
+def _item_line(index: int, item: MissionItem) -> str:
+    frame = FRAME_GLOBAL_RELATIVE_ALT if item.navigation else FRAME_GLOBAL
+    return _line(index, False, frame, item.command, item.params)
+
+
+def build_waypoints(mission: ExportMission, route: ExportRoute) -> str:
+    """The ``.waypoints`` text: header, home (item 0: the base at 0 m, current), then the mission items."""
+    base_lon, base_lat = mission.base
+    home = _line(0, True, FRAME_GLOBAL, NAV_WAYPOINT, (0.0, 0.0, 0.0, 0.0, base_lat, base_lon, 0.0))
+    items = [_item_line(index, item) for index, item in enumerate(mission_items(mission, route), start=1)]
+    return "\n".join([HEADER, home, *items]) + "\n"
+
+
+def write_mavlink_waypoints(mission: ExportMission, route: ExportRoute, path: str | os.PathLike) -> None:
+    """Write ``route`` as a ``QGC WPL 110`` file with 8 decimals on every number.
+
+    Navigation items use frame 3 (altitude relative to home), DO commands (the camera trigger) frame 0,
+    the home item frame 0 at 0 m. As in the ``.plan``, the camera items are left out when the trigger
+    distance is unknown. The file appears only once complete.
+    """
+    text = build_waypoints(mission, route)
+    write_atomically(path, lambda stream: stream.write(text.encode("utf-8")))

@@ -1,0 +1,190 @@
+"""Plain WGS84 records the export writers read, and the file rules every writer shares.
+
+The QGIS side reads the route and waypoint layers of a plan (§3.2: one closed tour per launched UAV,
+base → rows → base) and builds these records; the writers never see a QGIS layer. Longitudes and latitudes
+are degrees (EPSG:4326), altitudes metres above the launch point, times minutes from mission start
+(t = 0 when the operators begin the first setup, eq. 7).
+"""
+
+import os
+import re
+import secrets
+import unicodedata
+from collections.abc import Callable
+from contextlib import suppress
+from dataclasses import dataclass
+from math import isfinite
+from pathlib import Path
+from typing import BinaryIO
+
+from ..errors import PlanningError
+from ..palette import is_hex_color
+from ..plan import BASE, ROW_END, ROW_START
+from ..text import tr
+
+LonLat = tuple[float, float]
+
+OUTPUT_PARAMETER = "OUTPUT"
+"""The Processing parameter blamed when a file cannot be written."""
+
+
+def _check_lon_lat(lon: float, lat: float) -> None:
+    if not (isfinite(lon) and isfinite(lat) and -180 <= lon <= 180 and -90 <= lat <= 90):
+        raise PlanningError(
+            tr("Point ({lon}, {lat}) is not a WGS84 longitude/latitude in degrees: "
+               "reproject to EPSG:4326 before exporting.").format(lon=lon, lat=lat))
+
+
+def _positive_or_none(value: float | None) -> bool:
+    return value is None or (isfinite(value) and value > 0)
+
+
+@dataclass(frozen=True)
+class ExportWaypoint:
+    seq: int
+    lon: float
+    lat: float
+    alt_m: float
+    """Altitude relative to the launch point (ground), metres."""
+    kind: str
+    """``"base"``, ``"row_start"`` (camera on) or ``"row_end"`` (camera off), as in :mod:`..plan`."""
+    row_id: int | None
+    eta_min: float
+
+    def __post_init__(self):
+        if self.kind not in (BASE, ROW_START, ROW_END):
+            raise PlanningError(
+                tr("Waypoint {seq} is of kind {kind}; it must be base, row_start or row_end.").format(
+                    seq=self.seq, kind=self.kind))
+        if self.kind != BASE and self.row_id is None:
+            raise PlanningError(
+                tr("Waypoint {seq} starts or ends a row but names no row.").format(seq=self.seq))
+        _check_lon_lat(self.lon, self.lat)
+        if not isfinite(self.alt_m):
+            raise PlanningError(tr("Waypoint {seq} has no valid altitude.").format(seq=self.seq))
+
+
+@dataclass(frozen=True)
+class ExportRoute:
+    uav: int
+    """k: launch order (1-based), as in eq. 7."""
+    name: str
+    color: str
+    """``"#rrggbb"``."""
+    waypoints: tuple[ExportWaypoint, ...]
+    """In flight order: base, then a row_start and its row_end for each row, then base again."""
+    launch_min: float
+    land_min: float
+    flight_min: float
+    battery_pct: float
+    length_m: float
+
+    def __post_init__(self):
+        if self.uav < 1:
+            raise PlanningError(tr("UAV numbers start at 1, got {k}.").format(k=self.uav))
+        if not is_hex_color(self.color):
+            raise PlanningError(
+                tr("Colour {colour} of {name} is not of the form #rrggbb.").format(colour=self.color,
+                                                                                   name=self.name))
+        kinds = [waypoint.kind for waypoint in self.waypoints]
+        if len(kinds) < 2 or kinds[0] != BASE or kinds[-1] != BASE:
+            raise PlanningError(
+                tr("The route of {name} must start and end at the base.").format(name=self.name))
+        inner = self.waypoints[1:-1]
+        starts, ends = inner[0::2], inner[1::2]
+        paired = len(starts) == len(ends) and all(
+            start.kind == ROW_START and end.kind == ROW_END and start.row_id == end.row_id
+            for start, end in zip(starts, ends))
+        if not paired:
+            raise PlanningError(
+                tr("The route of {name} must fly each row from its row_start straight to its "
+                   "row_end.").format(name=self.name))
+
+    @property
+    def row_ids(self) -> tuple[int, ...]:
+        """The rows in the order this UAV flies them."""
+        return tuple(waypoint.row_id for waypoint in self.waypoints if waypoint.kind == ROW_START)
+
+    @property
+    def altitude_m(self) -> float:
+        """Flight altitude above the launch point: the highest waypoint (the base may be given at 0 m)."""
+        return max(waypoint.alt_m for waypoint in self.waypoints)
+
+
+@dataclass(frozen=True)
+class ExportMission:
+    title: str
+    base: LonLat
+    routes: tuple[ExportRoute, ...]
+    area_rings: tuple[tuple[LonLat, ...], ...] = ()
+    """The survey area: the outer ring first, then its holes; optional."""
+    trigger_distance_m: float | None = None
+    """Along-track photo spacing (front overlap); ``None`` when unknown."""
+    cruise_speed_ms: float | None = None
+
+    def __post_init__(self):
+        _check_lon_lat(*self.base)
+        for ring in self.area_rings:
+            if len(set(ring)) < 3:
+                raise PlanningError(tr("An area ring needs at least three distinct corners."))
+            for lon, lat in ring:
+                _check_lon_lat(lon, lat)
+        if not _positive_or_none(self.trigger_distance_m):
+            raise PlanningError(tr("The photo trigger distance must be more than 0 m, got {value}.").format(
+                value=self.trigger_distance_m), "FRONT_OVERLAP")
+        if not _positive_or_none(self.cruise_speed_ms):
+            raise PlanningError(tr("The cruise speed must be more than 0 m/s, got {value}.").format(
+                value=self.cruise_speed_ms), "SPEED")
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9_-]+")
+
+
+def _safe_name(text: str) -> str:
+    """``text`` in letters, digits, ``-`` and ``_`` only: accents dropped, other runs become one ``_``."""
+    decomposed = unicodedata.normalize("NFKD", text)
+    plain = "".join(char for char in decomposed if not unicodedata.combining(char))
+    return _UNSAFE.sub("_", plain).strip("_-")
+
+
+def mission_file_name(title: str, route: ExportRoute, ext: str) -> str:
+    """``"<safe title>_uav<k>.<ext>"``: ("Fazenda São João", UAV 2, "plan") → ``Fazenda_Sao_Joao_uav2.plan``.
+
+    The title keeps letters, digits, ``-`` and ``_``; an empty result falls back to "mission".
+    """
+    extension = ext.lstrip(".")
+    if not extension or _safe_name(extension) != extension:
+        raise ValueError(f"not a file extension: {ext!r}")
+    stem = _safe_name(title) or _safe_name(tr("mission"))
+    return f"{stem}_uav{route.uav}.{extension}"
+
+
+def _cannot_write(target: Path, error: OSError) -> PlanningError:
+    return PlanningError(
+        tr("Could not write {path} ({reason}). Choose a folder that exists and that you may "
+           "write to.").format(path=target, reason=error.strerror or error), OUTPUT_PARAMETER)
+
+
+def write_atomically(path: str | os.PathLike, write: Callable[[BinaryIO], None]) -> None:
+    """Let ``write`` fill a new temporary file beside ``path``, then move it over ``path`` in one step.
+
+    A failure at any point removes the temporary file, so ``path`` is either the complete new file or
+    whatever it was before. Errors of the file system become a :class:`PlanningError` on ``OUTPUT``.
+    """
+    target = Path(path)
+    temp = target.with_name(f".uavcoverage-{secrets.token_hex(8)}.tmp")
+    created = False
+    try:
+        with open(temp, "xb") as stream:
+            created = True
+            write(stream)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temp, target)
+        created = False
+    except OSError as error:
+        raise _cannot_write(target, error) from error
+    finally:
+        if created:
+            with suppress(OSError):
+                temp.unlink()
