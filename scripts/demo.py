@@ -1,7 +1,8 @@
 """`make demo`: plan a mission on the bundled sample field and write the layers.
 
-Outputs go to demo-output/ (GeoPackages; KML, mission files and a picture once the export
-algorithms exist). Prints the plan in a few lines.
+Outputs go to demo-output/: GeoPackages of routes, waypoints, rows and the launch schedule (styled
+per UAV), plan.kml for Google Earth, one QGroundControl .plan and MAVLink .waypoints per UAV, and
+plan.png, the picture in the README. Prints the plan in a few lines.
 """
 
 import sys
@@ -21,6 +22,18 @@ def base_point_text() -> str:
     return f"{point.x()},{point.y()} [{layer.crs().authid()}]"
 
 
+def render_picture(result) -> None:
+    from qgis.core import QgsVectorLayer
+
+    from uavcoverage.plugin.processing.render import render_layers
+    from uavcoverage.plugin.processing.styling import style_path
+
+    area = QgsVectorLayer(f"{SAMPLE}|layername=field", "field", "ogr")
+    area.loadNamedStyle(style_path("area"))
+    plan = [QgsVectorLayer(result[key], key, "ogr") for key in ("OUTPUT_WAYPOINTS", "OUTPUT_ROUTES", "OUTPUT_ROWS")]
+    render_layers(plan + [area], str(OUT / "plan.png"))
+
+
 def main() -> int:
     OUT.mkdir(exist_ok=True)
     with qgis_session():
@@ -32,10 +45,12 @@ def main() -> int:
             "BASE": base_point_text(),
             "ALTITUDE": 120, "SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "SIDE_OVERLAP": 30,
             "MAX_UAVS": 3, "OPERATORS": 1, "SETUP_TIME": 4, "MAX_FLIGHT_TIME": 20, "SPEED": 15,
-            "TIME_LIMIT": 60,
+            "SENSOR_HEIGHT": 4.55, "FRONT_OVERLAP": 70, "TIME_LIMIT": 60,
             "OUTPUT_ROUTES": str(OUT / "routes.gpkg"),
             "OUTPUT_WAYPOINTS": str(OUT / "waypoints.gpkg"),
             "OUTPUT_ROWS": str(OUT / "rows.gpkg"),
+            "OUTPUT_SCHEDULE": str(OUT / "schedule.gpkg"),
+            "OUTPUT_KML": str(OUT / "plan.kml"),
         }
         print("Planning the sample field (resources/sample/field.gpkg) ...")
         try:
@@ -52,8 +67,14 @@ def main() -> int:
             print(f"  UAV {feature['uav']} {feature['name']}: {feature['rows']} rows, take-off "
                   f"{feature['launch_min']:.1f} min, flies {feature['flight_min']:.1f} min, lands "
                   f"{feature['land_min']:.1f} min, battery {feature['battery_pct']:.0f} %")
-        for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS"):
+        processing.run("uavcoverage:exportmission", {"ROUTES": result["OUTPUT_ROUTES"],
+                                                     "WAYPOINTS": result["OUTPUT_WAYPOINTS"], "FORMAT": 2,
+                                                     "OUTPUT_FOLDER": str(OUT / "missions")})
+        render_picture(result)
+        for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS", "OUTPUT_SCHEDULE", "OUTPUT_KML"):
             print(f"  {key}: {result[key]}")
+        print(f"  mission files: {OUT / 'missions'}")
+        print(f"  picture: {OUT / 'plan.png'}")
     return 0
 
 

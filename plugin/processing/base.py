@@ -15,6 +15,7 @@ from ..core.errors import PlanningError, SolveCancelled
 from ..core.text import tr
 from ..dependencies import GEOMETRY, missing_message
 from .compat import FLAG_ADVANCED
+from .styling import attach_post_processors, embed_default_styles
 
 ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                          "resources", "icon.svg")
@@ -47,6 +48,12 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     title = ""
     summary = ""
     requirements = GEOMETRY
+    styles: dict[str, str] = {}
+    """Output parameter name → style name in resources/styles (without .qml)."""
+
+    def __init__(self):
+        super().__init__()
+        self._styled_outputs: dict[str, str] = {}
 
     def name(self):
         return self.algorithm_id
@@ -104,11 +111,18 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         if missing:
             raise QgsProcessingException(missing)
         try:
-            return self.execute(parameters, context, feedback)
+            results = self.execute(parameters, context, feedback)
         except SolveCancelled:
             raise QgsProcessingException(tr("Canceled by user.")) from None
         except PlanningError as error:
             raise QgsProcessingException(str(error)) from None
+        self._styled_outputs = {results[key]: name for key, name in self.styles.items() if results.get(key)}
+        attach_post_processors(context, self._styled_outputs)
+        return results
+
+    def postProcessAlgorithm(self, context, feedback):  # noqa: N802 (QGIS API)
+        embed_default_styles(context, self._styled_outputs, feedback)
+        return {}
 
     def execute(self, parameters, context, feedback) -> dict:
         raise NotImplementedError

@@ -10,10 +10,11 @@ Only ``str(error)`` of an import failure is kept, for the same reason.
 
 try:
     from ..core import area, crs, decomposition
+    from ..core.export import from_plan as export_plan
 
     GEOMETRY_ERROR = None
 except ImportError as error:
-    area = crs = decomposition = None
+    area = crs = decomposition = export_plan = None
     GEOMETRY_ERROR = str(error)
 
 try:

@@ -18,7 +18,10 @@ def make_fields(spec) -> QgsFields:
 
 ROUTE_FIELDS = (("uav", INT), ("name", STRING), ("setup_min", DOUBLE), ("launch_min", DOUBLE),
                 ("flight_min", DOUBLE), ("land_min", DOUBLE), ("length_m", DOUBLE), ("rows", INT),
-                ("battery_pct", DOUBLE))
+                ("battery_pct", DOUBLE), ("trigger_m", DOUBLE))
 WAYPOINT_FIELDS = (("uav", INT), ("seq", INT), ("kind", STRING), ("row_id", INT), ("alt_m", DOUBLE),
                    ("eta_min", DOUBLE))
 PLANNED_ROW_FIELDS = ROW_FIELDS + (("uav", INT), ("visit", INT), ("direction", STRING))
+SCHEDULE_FIELDS = (("uav", INT), ("name", STRING), ("operator", INT), ("setup_start_min", DOUBLE),
+                   ("takeoff_min", DOUBLE), ("land_min", DOUBLE), ("flight_min", DOUBLE), ("battery_pct", DOUBLE),
+                   ("rows", INT))

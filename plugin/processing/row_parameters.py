@@ -19,9 +19,6 @@ from . import engine
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_POLYGON
 from .qgis_io import crs_text, source_geometries
 
-AREA_MODES = ("exact", "hull")
-
-
 def area_mode_labels() -> list[str]:
     return [tr("Exact area (split rows at concavities and holes)"), tr("Convex hull (the paper)")]
 
@@ -42,7 +39,8 @@ def add_row_parameters(alg) -> None:
     alg.add(QgsProcessingParameterFeatureSource("INPUT", tr("Area to cover"), [SOURCE_POLYGON]),
             tr("Polygon layer of the area. Several polygons, multi-part polygons and holes are covered together "
                "in one plan. Any CRS: the geometry is worked in a local metric CRS (the layer's own when it is "
-               "projected in metres, else the UTM zone of the area's centre) and written back in the layer's CRS."))
+               "projected in metres with under 1 % scale error there, else the UTM zone of the area's centre) and "
+               "written back in the layer's CRS."))
     alg.add(QgsProcessingParameterNumber("SENSOR_WIDTH", tr("Sensor width (mm)"), NUMBER_DOUBLE, 6.17,
                                          minValue=0.0),
             tr("Width l of the camera's image sensor across the flight direction, in millimetres (eq. 1)."))
@@ -116,7 +114,7 @@ def read_row_settings(alg, parameters, context) -> RowSettings:
         front_overlap=check_overlap(alg.parameterAsDouble(parameters, "FRONT_OVERLAP", context) / 100.0,
                                     "FRONT_OVERLAP"),
         row_heading_deg=heading,
-        area_mode=AREA_MODES[alg.parameterAsEnum(parameters, "AREA_MODE", context)],
+        area_mode=engine.decomposition.AREA_MODES[alg.parameterAsEnum(parameters, "AREA_MODE", context)],
         max_rows=alg.parameterAsInt(parameters, "MAX_ROWS", context),
     )
 

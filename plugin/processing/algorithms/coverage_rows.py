@@ -18,6 +18,7 @@ from ..row_parameters import add_row_parameters, compute_rows, row_attributes
 class CoverageRowsAlgorithm(UavAlgorithm):
     algorithm_id = "coveragerows"
     title = tr_noop("Compute coverage rows")
+    styles = {"OUTPUT": "coverage_rows"}
     summary = tr_noop("Lays out the sweep rows a camera UAV flies to cover an area (Avellar et al. 2015, §3.1): "
                "footprint L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2) spaced "
                "d_l = h_min / N_l (eq. 3), row i at i·d_l − d_l/2 across the area (eq. 4), perpendicular to its "

@@ -12,15 +12,26 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingOutputString,
     QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFileDestination,
     QgsProcessingParameterPoint,
 )
 
+from ...core.export import write_kml
 from ...core.text import tr, tr_noop
 from ...dependencies import GEOMETRY, SOLVERS
 from .. import engine
 from ..base import FeedbackProgress, UavAlgorithm
-from ..compat import FAST_INSERT, SOURCE_LINE, SOURCE_POINT, WKB_LINESTRING, WKB_LINESTRING_Z, WKB_POINT_Z
-from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, WAYPOINT_FIELDS, make_fields
+from ..compat import (
+    FAST_INSERT,
+    SOURCE_LINE,
+    SOURCE_POINT,
+    SOURCE_TABLE,
+    WKB_LINESTRING,
+    WKB_LINESTRING_Z,
+    WKB_NO_GEOMETRY,
+    WKB_POINT_Z,
+)
+from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
 from ..fleet_parameters import BALANCING, SOLVERS as SOLVER_NAMES, add_fleet_parameters, read_fleet
 from ..qgis_io import to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
@@ -42,6 +53,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, waypoints with times from mission "
         "start, and the rows with the UAV that flies them.")
     requirements = GEOMETRY + SOLVERS
+    styles = {"OUTPUT_ROUTES": "routes", "OUTPUT_WAYPOINTS": "waypoints", "OUTPUT_ROWS": "planned_rows"}
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
         add_row_parameters(self)
@@ -57,6 +69,13 @@ class PlanMissionAlgorithm(UavAlgorithm):
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
                  tr("The coverage rows with the UAV that flies each, its place in that UAV's route and the "
                     "direction (forward = node_a to node_b)."))
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE),
+                 tr("A table, one row per launched UAV: launch order, the operator who prepares it, when setup "
+                    "starts, take-off, landing, flight minutes and battery use (minutes from mission start)."))
+        self.add(QgsProcessingParameterFileDestination("OUTPUT_KML", tr("KML for Google Earth"),
+                                                       tr("KML files (*.kml);;KMZ files (*.kmz)"), optional=True,
+                                                       createByDefault=False),
+                 tr("Optional: also write the plan as KML/KMZ, as 'Export plan to KML' does."))
         self.addOutput(QgsProcessingOutputNumber("MISSION_TIME", tr("Mission time (min)")))
         self.addOutput(QgsProcessingOutputNumber("UAVS_USED", tr("UAVs launched")))
         self.addOutput(QgsProcessingOutputString("SOLVER_STATUS", tr("Solver status")))
@@ -91,6 +110,14 @@ class PlanMissionAlgorithm(UavAlgorithm):
             raise QgsProcessingException(tr("The plan failed its independent check: {problems}").format(
                 problems="; ".join(report.problems)))
         outputs = self.write_outputs(parameters, context, area_rows, settings.altitude_m, plan)
+        outputs.update(self.write_schedule(parameters, context, plan))
+        kml_path = self.parameterAsFileOutput(parameters, "OUTPUT_KML", context)
+        if kml_path:
+            source = self.parameterAsSource(parameters, "INPUT", context)
+            write_kml(engine.export_plan.mission_from_plan(
+                plan, frame.point_to_wgs84, settings.altitude_m, source.sourceName(),
+                area_rows.area_local, area_rows.photo_spacing), kml_path)
+            outputs["OUTPUT_KML"] = kml_path
         self.report_plan(feedback, plan)
         outputs.update({
             "MISSION_TIME": _minutes(plan.mission_time_s),
@@ -116,7 +143,8 @@ class PlanMissionAlgorithm(UavAlgorithm):
             feature.setGeometry(to_qgis_line(frame, [wp.xy for wp in route.waypoints], altitude))
             feature.setAttributes([route.launch_order, route.uav.name, _minutes(route.setup_delay_s),
                                    _minutes(route.launch_s), _minutes(route.flight_time_s), _minutes(route.land_s),
-                                   round(route.length_m, 3), len(route.rows), round(100 * route.battery_fraction, 2)])
+                                   round(route.length_m, 3), len(route.rows), round(100 * route.battery_fraction, 2),
+                                   area_rows.photo_spacing])
             routes.addFeature(feature, FAST_INSERT)
             for seq, wp in enumerate(route.waypoints, start=1):
                 point = QgsFeature(waypoint_fields)
@@ -131,6 +159,19 @@ class PlanMissionAlgorithm(UavAlgorithm):
             feature.setAttributes(row_attributes(row, area_rows) + list(visits[row.row_id]))
             rows_sink.addFeature(feature, FAST_INSERT)
         return {"OUTPUT_ROUTES": routes_id, "OUTPUT_WAYPOINTS": waypoints_id, "OUTPUT_ROWS": rows_id}
+
+    def write_schedule(self, parameters, context, plan) -> dict:
+        fields = make_fields(SCHEDULE_FIELDS)
+        sink, dest_id = self.parameterAsSink(parameters, "OUTPUT_SCHEDULE", context, fields, WKB_NO_GEOMETRY)
+        if sink is None:
+            return {}
+        for route in plan.routes:
+            feature = QgsFeature(fields)
+            feature.setAttributes([route.launch_order, route.uav.name, route.operator, _minutes(route.setup_start_s),
+                                   _minutes(route.launch_s), _minutes(route.land_s), _minutes(route.flight_time_s),
+                                   round(100 * route.battery_fraction, 2), len(route.rows)])
+            sink.addFeature(feature, FAST_INSERT)
+        return {"OUTPUT_SCHEDULE": dest_id}
 
     @staticmethod
     def report_plan(feedback, plan) -> None:

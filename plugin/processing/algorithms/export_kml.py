@@ -1,0 +1,51 @@
+"""``uavcoverage:exportkml``: a plan's routes and waypoints as KML/KMZ for Google Earth."""
+
+from qgis.core import (
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFileDestination,
+)
+
+from ...core.export import write_kml
+from ...core.text import tr, tr_noop
+from ..base import UavAlgorithm
+from ..compat import SOURCE_LINE, SOURCE_POINT, SOURCE_POLYGON
+from ..export_io import mission_from_layers
+
+
+def add_plan_layer_parameters(alg) -> None:
+    """ROUTES and WAYPOINTS: the two layers of one plan, as ``planmission`` writes them."""
+    alg.add(QgsProcessingParameterFeatureSource("ROUTES", tr("UAV routes"), [SOURCE_LINE]),
+            tr("The routes layer of a plan (OUTPUT_ROUTES of 'Plan multi-UAV coverage mission')."))
+    alg.add(QgsProcessingParameterFeatureSource("WAYPOINTS", tr("Waypoints"), [SOURCE_POINT]),
+            tr("The waypoints layer of the same plan (OUTPUT_WAYPOINTS)."))
+
+
+class ExportKmlAlgorithm(UavAlgorithm):
+    algorithm_id = "exportkml"
+    title = tr_noop("Export plan to KML (Google Earth)")
+    summary = tr_noop("Writes a plan as KML, or KMZ when the file name ends in .kmz: one folder per UAV with its "
+                      "route at flight altitude (relative to the ground) and its numbered waypoints, in the UAV's "
+                      "colour, with launch, landing, flight time and battery use; the area outline and the base. "
+                      "Coordinates in WGS84 whatever the layers' CRS.")
+    requirements = ()
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
+        add_plan_layer_parameters(self)
+        self.add(QgsProcessingParameterFeatureSource("AREA", tr("Area outline"), [SOURCE_POLYGON], optional=True),
+                 tr("Optional polygon layer drawn as the survey area's outline."))
+        self.add(QgsProcessingParameterBoolean("EXTRUDE", tr("Extrude routes to the ground"), False),
+                 tr("Draw a curtain from each route down to the ground, which helps read heights in Google Earth."))
+        self.add(QgsProcessingParameterFileDestination("OUTPUT", tr("KML file"),
+                                                       tr("KML files (*.kml);;KMZ files (*.kmz)")),
+                 tr("Where to write the file; .kmz gives a zipped KML."))
+
+    def execute(self, parameters, context, feedback):
+        routes = self.parameterAsSource(parameters, "ROUTES", context)
+        mission = mission_from_layers(routes, self.parameterAsSource(parameters, "WAYPOINTS", context), context,
+                                      routes.sourceName() if routes is not None else "",
+                                      self.parameterAsSource(parameters, "AREA", context))
+        path = self.parameterAsFileOutput(parameters, "OUTPUT", context)
+        write_kml(mission, path, extrude=self.parameterAsBool(parameters, "EXTRUDE", context))
+        feedback.pushInfo(tr("{count} UAV route(s) written to {path}.").format(count=len(mission.routes), path=path))
+        return {"OUTPUT": path}

@@ -1,0 +1,76 @@
+"""An independent check of a plan *as the user reads it*: from the output layers' geometry alone.
+
+Shares no code with the plugin: lengths are measured on the ellipsoid with QgsDistanceArea from the
+route and waypoint geometries, and every number in the attribute tables is recomputed from them and
+from the parameters the user gave.
+"""
+
+import math
+
+import pytest
+from qgis.core import QgsCoordinateTransformContext, QgsDistanceArea, QgsPointXY
+
+
+def ellipsoidal_length(layer, polyline) -> float:
+    measure = QgsDistanceArea()
+    measure.setSourceCrs(layer.crs(), QgsCoordinateTransformContext())
+    measure.setEllipsoid("WGS84")
+    return sum(measure.measureLine(a, b) for a, b in zip(polyline, polyline[1:]))
+
+
+def check_plan_layers(routes, waypoints, rows, *, speed, setup_min, operators, battery_min, mission_min,
+                      length_rel_tol=2e-3):
+    """Assert every number of the routes, waypoints and rows layers; return recomputed landing times."""
+    lands = []
+    route_features = sorted(routes.getFeatures(), key=lambda f: f["uav"])
+    assert [f["uav"] for f in route_features] == list(range(1, len(route_features) + 1))
+    by_uav = {}
+    for feature in waypoints.getFeatures():
+        by_uav.setdefault(feature["uav"], []).append(feature)
+    flown = []
+    for route in route_features:
+        k = route["uav"]
+        line = [(p.x(), p.y()) for p in route.geometry().constGet().points()]
+        polyline = [QgsPointXY(x, y) for x, y in line]
+        length = ellipsoidal_length(routes, polyline)
+        flight_min = length / speed / 60.0
+        launch_min = setup_min * math.ceil(k / operators)
+        assert route["length_m"] == pytest_approx(length, length_rel_tol)
+        assert route["flight_min"] == pytest_approx(flight_min, length_rel_tol)
+        assert route["launch_min"] == pytest_approx(launch_min, 1e-6)
+        assert route["land_min"] == pytest_approx(launch_min + flight_min, length_rel_tol)
+        assert route["battery_pct"] == pytest_approx(100 * flight_min / battery_min, length_rel_tol)
+        assert flight_min <= battery_min * (1 + length_rel_tol)
+        lands.append(launch_min + flight_min)
+        points = sorted(by_uav[k], key=lambda f: f["seq"])
+        assert [p["kind"] for p in points][0] == "base" == [p["kind"] for p in points][-1]
+        assert len(points) == len(line)
+        for point, vertex in zip(points, line):
+            assert (point.geometry().asPoint().x(), point.geometry().asPoint().y()) == pytest_approx(vertex, 1e-9)
+        inner = points[1:-1]
+        for start, end in zip(inner[0::2], inner[1::2]):
+            assert (start["kind"], end["kind"]) == ("row_start", "row_end")
+            assert start["row_id"] == end["row_id"]
+            flown.append(start["row_id"])
+        assert route["rows"] == len(inner) // 2
+        elapsed = 0.0
+        for a, b in zip(points, points[1:]):
+            elapsed += ellipsoidal_length(waypoints, [a.geometry().asPoint(), b.geometry().asPoint()]) / speed / 60
+            assert b["eta_min"] == pytest_approx(launch_min + elapsed, length_rel_tol)
+    row_ids = sorted(f["row_id"] for f in rows.getFeatures())
+    assert sorted(flown) == row_ids, "every row flown exactly once"
+    ends = {(p["uav"], p["row_id"]): [] for p in waypoints.getFeatures() if p["kind"] != "base"}
+    for point in waypoints.getFeatures():
+        if point["kind"] != "base":
+            ends[(point["uav"], point["row_id"])].append(point.geometry().asPoint())
+    for row in rows.getFeatures():
+        a, b = row.geometry().asPolyline()[0], row.geometry().asPolyline()[-1]
+        pair = ends[(row["uav"], row["row_id"])]
+        assert {(round(p.x(), 9), round(p.y(), 9)) for p in pair} == {(round(a.x(), 9), round(a.y(), 9)),
+                                                                       (round(b.x(), 9), round(b.y(), 9))}
+    assert mission_min == pytest_approx(max(lands), length_rel_tol)
+    return lands
+
+
+def pytest_approx(expected, rel):
+    return pytest.approx(expected, rel=rel, abs=1e-6)

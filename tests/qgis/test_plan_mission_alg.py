@@ -1,0 +1,175 @@
+"""``uavcoverage:planmission`` through Processing: outputs checked against their own geometry."""
+
+import math
+import threading
+import xml.etree.ElementTree as ET
+
+import processing
+import pytest
+from plan_check import check_plan_layers
+from qgis.core import (
+    QgsCategorizedSymbolRenderer,
+    QgsFeature,
+    QgsGeometry,
+    QgsProcessingException,
+    QgsProcessingFeedback,
+    QgsProject,
+    QgsVectorLayer,
+)
+
+KML = "{http://www.opengis.net/kml/2.2}"
+CAMERA = {"SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "ALTITUDE": 120, "SIDE_OVERLAP": 30}
+FLEET = {"MAX_UAVS": 3, "OPERATORS": 1, "SETUP_TIME": 4, "MAX_FLIGHT_TIME": 20, "SPEED": 15, "TIME_LIMIT": 30}
+
+
+def base_text(layer) -> str:
+    point = next(layer.getFeatures()).geometry().asPoint()
+    return f"{point.x()},{point.y()} [{layer.crs().authid()}]"
+
+
+def layers(result, *keys):
+    return [QgsVectorLayer(result[key], key, "ogr") if isinstance(result[key], str) else result[key] for key in keys]
+
+
+@pytest.fixture(scope="module")
+def sample_plan(plugin, tmp_path_factory):
+    from conftest import SAMPLE
+
+    out = tmp_path_factory.mktemp("plan")
+    base = QgsVectorLayer(f"{SAMPLE}|layername=base", "base", "ogr")
+    params = {"INPUT": f"{SAMPLE}|layername=field", "BASE": base_text(base), **CAMERA, **FLEET,
+              "SENSOR_HEIGHT": 4.55, "FRONT_OVERLAP": 70,
+              "OUTPUT_ROUTES": str(out / "routes.gpkg"), "OUTPUT_WAYPOINTS": str(out / "waypoints.gpkg"),
+              "OUTPUT_ROWS": str(out / "rows.gpkg"), "OUTPUT_SCHEDULE": str(out / "schedule.gpkg"),
+              "OUTPUT_KML": str(out / "plan.kml")}
+    return params, processing.run("uavcoverage:planmission", params)
+
+
+def test_sample_plan_numbers_match_the_geometry(sample_plan):
+    params, result = sample_plan
+    routes, waypoints, rows = layers(result, "OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")
+    assert routes.featureCount() == result["UAVS_USED"] >= 1
+    assert rows.featureCount() == 9
+    check_plan_layers(routes, waypoints, rows, speed=params["SPEED"], setup_min=params["SETUP_TIME"],
+                      operators=params["OPERATORS"], battery_min=params["MAX_FLIGHT_TIME"],
+                      mission_min=result["MISSION_TIME"])
+    assert result["SOLVER_STATUS"] in ("optimal", "time limit")
+    for feature in routes.getFeatures():
+        assert all(p.z() == pytest.approx(120.0) for p in feature.geometry().constGet().points())
+        assert feature["trigger_m"] == pytest.approx(120 * 4.55 / 5.0 * 0.3)
+
+
+def test_schedule_follows_the_operators(sample_plan):
+    params, result = sample_plan
+    (schedule,) = layers(result, "OUTPUT_SCHEDULE")
+    (routes,) = layers(result, "OUTPUT_ROUTES")
+    landings = {f["uav"]: f["land_min"] for f in routes.getFeatures()}
+    for row in schedule.getFeatures():
+        k = row["uav"]
+        assert row["operator"] == (k - 1) % params["OPERATORS"] + 1
+        assert row["setup_start_min"] == pytest.approx(params["SETUP_TIME"] * (math.ceil(k / params["OPERATORS"]) - 1))
+        assert row["takeoff_min"] == pytest.approx(params["SETUP_TIME"] * math.ceil(k / params["OPERATORS"]))
+        assert row["land_min"] == pytest.approx(landings[k])
+
+
+def test_geopackage_outputs_carry_their_uav_style(sample_plan):
+    _, result = sample_plan
+    (routes,) = layers(result, "OUTPUT_ROUTES")
+    assert isinstance(routes.renderer(), QgsCategorizedSymbolRenderer)
+    assert routes.renderer().classAttribute() == "uav"
+
+
+def test_kml_written_in_the_same_run_matches_the_waypoints(sample_plan):
+    params, result = sample_plan
+    root = ET.parse(params["OUTPUT_KML"]).getroot()
+    assert root.tag == f"{KML}kml"
+    folders = list(root.iter(f"{KML}Folder"))
+    assert len(folders) == result["UAVS_USED"]
+    (waypoints,) = layers(result, "OUTPUT_WAYPOINTS")
+    assert sum(len(folder.findall(f"{KML}Placemark")) - 1 for folder in folders) == waypoints.featureCount()
+
+
+def test_toolbox_loading_styles_the_layers(plugin, sample_field, sample_base_layer, qgis_new_project):
+    params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **CAMERA, **FLEET, "TIME_LIMIT": 10,
+              "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+              "OUTPUT_ROWS": "TEMPORARY_OUTPUT", "OUTPUT_SCHEDULE": "TEMPORARY_OUTPUT"}
+    processing.runAndLoadResults("uavcoverage:planmission", params)
+    loaded = {layer.name(): layer for layer in QgsProject.instance().mapLayers().values()}
+    styled = [layer for layer in loaded.values() if layer.geometryType() in (0, 1)]
+    assert len(styled) == 3
+    assert all(layer.renderer().type() in ("categorizedSymbol", "RuleRenderer") for layer in styled)
+
+
+def small_square(size=300.0):
+    layer = QgsVectorLayer("Polygon?crs=EPSG:32723", "square", "memory")
+    feature = QgsFeature()
+    feature.setGeometry(QgsGeometry.fromWkt(f"POLYGON((0 0, {size} 0, {size} {size}, 0 {size}, 0 0))"))
+    layer.dataProvider().addFeatures([feature])
+    return layer
+
+
+@pytest.mark.parametrize("change, words", [
+    ({"MAX_UAVS": 0}, "MAX_UAVS"), ({"OPERATORS": 0}, "OPERATORS"), ({"SETUP_TIME": -1}, "SETUP_TIME"),
+    ({"SPEED": 0}, "SPEED"), ({"MAX_FLIGHT_TIME": 0}, "MAX_FLIGHT_TIME"),
+    ({"MAX_FLIGHT_TIME": 0.2}, "battery"),
+])
+def test_bad_fleet_input_is_refused_in_words(plugin, change, words, tmp_path):
+    out = tmp_path / "routes.gpkg"
+    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, **change,
+              "OUTPUT_ROUTES": str(out), "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT", "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    with pytest.raises(QgsProcessingException, match=words):
+        processing.run("uavcoverage:planmission", params)
+    assert not out.exists()
+
+
+def fleet_table(columns, rows):
+    spec = "&".join(f"field={name}:{kind}" for name, kind in columns)
+    layer = QgsVectorLayer(f"None?{spec}", "fleet", "memory")
+    features = []
+    for values in rows:
+        feature = QgsFeature(layer.fields())
+        feature.setAttributes(list(values))
+        features.append(feature)
+    layer.dataProvider().addFeatures(features)
+    return layer
+
+
+@pytest.mark.parametrize("table, words", [
+    (fleet_table([("name", "string"), ("speed_ms", "double"), ("max_flight_min", "double")], []), "FLEET is empty"),
+    (fleet_table([("name", "string"), ("speed_ms", "double")], [("A", 15.0)]), "max_flight_min"),
+])
+def test_bad_fleet_table_is_refused_in_words(plugin, table, words):
+    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "FLEET": table,
+              "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    with pytest.raises(QgsProcessingException, match=words):
+        processing.run("uavcoverage:planmission", params)
+
+
+def test_fleet_table_sets_names_speeds_and_batteries(plugin):
+    table = fleet_table([("name", "string"), ("speed_ms", "double"), ("max_flight_min", "double")],
+                        [("Harpia", 12.0, 25.0), ("Carcara", 18.0, 15.0)])
+    params = {"INPUT": small_square(600), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "FLEET": table,
+              "SETUP_TIME": 0.5, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    result = processing.run("uavcoverage:planmission", params)
+    speeds = {"Harpia": 12.0, "Carcara": 18.0}
+    for feature in result["OUTPUT_ROUTES"].getFeatures():
+        length = feature.geometry().length()
+        assert feature["flight_min"] == pytest.approx(length / speeds[feature["name"]] / 60, rel=1e-6)
+
+
+def test_cancel_stops_the_solver_within_seconds(plugin):
+    import time
+
+    feedback = QgsProcessingFeedback()
+    big = small_square(2500)
+    params = {"INPUT": big, "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "MAX_UAVS": 4, "MAX_FLIGHT_TIME": 60,
+              "TIME_LIMIT": 120, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    timer = threading.Timer(2.0, feedback.cancel)
+    started = time.monotonic()
+    timer.start()
+    with pytest.raises(QgsProcessingException, match="Cancel"):
+        processing.run("uavcoverage:planmission", params, feedback=feedback)
+    assert time.monotonic() - started < 2.0 + 5.0
