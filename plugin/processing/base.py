@@ -21,6 +21,14 @@ ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path
                          "resources", "icon.svg")
 
 
+def user_message(error: PlanningError) -> str:
+    """The core's message, led by the parameter it is about when the text does not already name it."""
+    message = str(error)
+    if error.parameter and error.parameter not in message:
+        return f"{error.parameter}: {message}"
+    return message
+
+
 class FeedbackProgress:
     """The core's :class:`~..core.progress.Progress` on top of a ``QgsProcessingFeedback``."""
 
@@ -115,7 +123,7 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         except SolveCancelled:
             raise QgsProcessingException(tr("Canceled by user.")) from None
         except PlanningError as error:
-            raise QgsProcessingException(str(error)) from None
+            raise QgsProcessingException(user_message(error)) from None
         self._styled_outputs = {results[key]: name for key, name in self.styles.items() if results.get(key)}
         attach_post_processors(context, self._styled_outputs)
         return results

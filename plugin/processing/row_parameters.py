@@ -86,7 +86,7 @@ def photos_per_row(length_m: float, spacing_m: float | None) -> int | None:
 
 def row_attributes(row, area_rows: "AreaRows") -> list:
     """The ROW_FIELDS values of ``row``: id, graph nodes (§3.1), sweep line, length, spacing, photos."""
-    return [row.row_id, row.node_a, row.node_b, row.line_index, round(row.length, 3),
+    return [row.row_id, row.node_a, row.node_b, row.line_index, row.length,
             area_rows.decomposition.row_spacing, photos_per_row(row.length, area_rows.photo_spacing)]
 
 

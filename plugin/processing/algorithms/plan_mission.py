@@ -40,7 +40,7 @@ MINUTE = 60.0
 
 
 def _minutes(seconds: float) -> float:
-    return round(seconds / MINUTE, 4)
+    return seconds / MINUTE
 
 
 class PlanMissionAlgorithm(UavAlgorithm):
@@ -69,7 +69,8 @@ class PlanMissionAlgorithm(UavAlgorithm):
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
                  tr("The coverage rows with the UAV that flies each, its place in that UAV's route and the "
                     "direction (forward = node_a to node_b)."))
-        self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE),
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE,
+                                                   optional=True),
                  tr("A table, one row per launched UAV: launch order, the operator who prepares it, when setup "
                     "starts, take-off, landing, flight minutes and battery use (minutes from mission start)."))
         self.add(QgsProcessingParameterFileDestination("OUTPUT_KML", tr("KML for Google Earth"),
@@ -123,7 +124,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
             "MISSION_TIME": _minutes(plan.mission_time_s),
             "UAVS_USED": plan.uavs_used,
             "SOLVER_STATUS": plan.status,
-            "GAP": None if plan.gap is None else round(100.0 * plan.gap, 4),
+            "GAP": None if plan.gap is None else 100.0 * plan.gap,
         })
         return outputs
 
@@ -143,7 +144,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
             feature.setGeometry(to_qgis_line(frame, [wp.xy for wp in route.waypoints], altitude))
             feature.setAttributes([route.launch_order, route.uav.name, _minutes(route.setup_delay_s),
                                    _minutes(route.launch_s), _minutes(route.flight_time_s), _minutes(route.land_s),
-                                   round(route.length_m, 3), len(route.rows), round(100 * route.battery_fraction, 2),
+                                   route.length_m, len(route.rows), 100 * route.battery_fraction,
                                    area_rows.photo_spacing])
             routes.addFeature(feature, FAST_INSERT)
             for seq, wp in enumerate(route.waypoints, start=1):
@@ -169,7 +170,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
             feature = QgsFeature(fields)
             feature.setAttributes([route.launch_order, route.uav.name, route.operator, _minutes(route.setup_start_s),
                                    _minutes(route.launch_s), _minutes(route.land_s), _minutes(route.flight_time_s),
-                                   round(100 * route.battery_fraction, 2), len(route.rows)])
+                                   100 * route.battery_fraction, len(route.rows)])
             sink.addFeature(feature, FAST_INSERT)
         return {"OUTPUT_SCHEDULE": dest_id}
 
