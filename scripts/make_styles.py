@@ -97,7 +97,9 @@ def waypoint_renderer() -> QgsRuleBasedRenderer:
 
 def sequence_labels() -> QgsVectorLayerSimpleLabeling:
     settings = QgsPalLayerSettings()
-    settings.fieldName = "if(\"kind\" = 'base', 'Base', to_string(\"uav\") || '.' || to_string(\"seq\"))"
+    # Each route starts and ends at the base: label it once, not twice per UAV.
+    settings.fieldName = ("CASE WHEN \"kind\" <> 'base' THEN to_string(\"uav\") || '.' || to_string(\"seq\") "
+                          "WHEN \"uav\" = 1 AND \"seq\" = 1 THEN 'Base' END")
     settings.isExpression = True
     text = QgsTextFormat()
     text.setSize(8)

@@ -1,34 +1,34 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
-<qgis styleCategories="AllStyleCategories" maxScale="0" simplifyLocal="1" simplifyAlgorithm="0" simplifyDrawingHints="1" readOnly="0" hasScaleBasedVisibilityFlag="0" labelsEnabled="0" minScale="100000000" simplifyDrawingTol="1" symbologyReferenceScale="-1" version="3.22.16-Białowieża" simplifyMaxScale="1">
+<qgis maxScale="0" simplifyDrawingTol="1" simplifyLocal="1" styleCategories="AllStyleCategories" simplifyMaxScale="1" symbologyReferenceScale="-1" version="3.22.16-Białowieża" minScale="100000000" simplifyDrawingHints="1" hasScaleBasedVisibilityFlag="0" labelsEnabled="0" simplifyAlgorithm="0" readOnly="0">
   <flags>
     <Identifiable>1</Identifiable>
     <Removable>1</Removable>
     <Searchable>1</Searchable>
     <Private>0</Private>
   </flags>
-  <temporal startExpression="" durationUnit="min" enabled="0" limitMode="0" startField="" endExpression="" fixedDuration="0" mode="0" accumulate="0" endField="" durationField="">
+  <temporal endExpression="" durationField="" enabled="0" mode="0" fixedDuration="0" accumulate="0" startField="" startExpression="" limitMode="0" endField="" durationUnit="min">
     <fixedRange>
       <start></start>
       <end></end>
     </fixedRange>
   </temporal>
-  <renderer-v2 attr="uav" type="categorizedSymbol" forceraster="0" symbollevels="0" referencescale="-1" enableorderby="0">
+  <renderer-v2 type="categorizedSymbol" enableorderby="0" attr="uav" forceraster="0" symbollevels="0" referencescale="-1">
     <categories>
-      <category render="true" value="1" symbol="0" label="UAV 1"/>
-      <category render="true" value="2" symbol="1" label="UAV 2"/>
-      <category render="true" value="3" symbol="2" label="UAV 3"/>
-      <category render="true" value="4" symbol="3" label="UAV 4"/>
-      <category render="true" value="5" symbol="4" label="UAV 5"/>
-      <category render="true" value="6" symbol="5" label="UAV 6"/>
-      <category render="true" value="7" symbol="6" label="UAV 7"/>
-      <category render="true" value="8" symbol="7" label="UAV 8"/>
-      <category render="true" value="9" symbol="8" label="UAV 9"/>
-      <category render="true" value="10" symbol="9" label="UAV 10"/>
-      <category render="true" value="11" symbol="10" label="UAV 11"/>
-      <category render="true" value="12" symbol="11" label="UAV 12"/>
+      <category label="UAV 1" symbol="0" render="true" value="1"/>
+      <category label="UAV 2" symbol="1" render="true" value="2"/>
+      <category label="UAV 3" symbol="2" render="true" value="3"/>
+      <category label="UAV 4" symbol="3" render="true" value="4"/>
+      <category label="UAV 5" symbol="4" render="true" value="5"/>
+      <category label="UAV 6" symbol="5" render="true" value="6"/>
+      <category label="UAV 7" symbol="6" render="true" value="7"/>
+      <category label="UAV 8" symbol="7" render="true" value="8"/>
+      <category label="UAV 9" symbol="8" render="true" value="9"/>
+      <category label="UAV 10" symbol="9" render="true" value="10"/>
+      <category label="UAV 11" symbol="10" render="true" value="11"/>
+      <category label="UAV 12" symbol="11" render="true" value="12"/>
     </categories>
     <symbols>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="0">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="0">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -206,7 +206,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@0@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@0@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -266,7 +266,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="1">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="1">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -444,7 +444,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@1@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@1@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -504,7 +504,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="10">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="10">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -682,7 +682,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@10@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@10@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -742,7 +742,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="11">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="11">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -920,7 +920,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@11@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@11@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -980,7 +980,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="2">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="2">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -1158,7 +1158,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@2@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@2@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -1218,7 +1218,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="3">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="3">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -1396,7 +1396,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@3@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@3@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -1456,7 +1456,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="4">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="4">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -1634,7 +1634,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@4@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@4@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -1694,7 +1694,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="5">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="5">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -1872,7 +1872,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@5@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@5@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -1932,7 +1932,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="6">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="6">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -2110,7 +2110,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@6@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@6@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -2170,7 +2170,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="7">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="7">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -2348,7 +2348,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@7@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@7@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -2408,7 +2408,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="8">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="8">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -2586,7 +2586,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@8@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@8@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -2646,7 +2646,7 @@
           </symbol>
         </layer>
       </symbol>
-      <symbol clip_to_extent="1" type="line" alpha="1" force_rhr="0" name="9">
+      <symbol type="line" alpha="1" force_rhr="0" clip_to_extent="1" name="9">
         <data_defined_properties>
           <Option type="Map">
             <Option type="QString" value="" name="name"/>
@@ -2824,7 +2824,7 @@
               <Option type="QString" value="collection" name="type"/>
             </Option>
           </data_defined_properties>
-          <symbol clip_to_extent="1" type="marker" alpha="1" force_rhr="0" name="@9@2">
+          <symbol type="marker" alpha="1" force_rhr="0" clip_to_extent="1" name="@9@2">
             <data_defined_properties>
               <Option type="Map">
                 <Option type="QString" value="" name="name"/>
@@ -2903,7 +2903,7 @@
   <legend type="default-vector" showLabelLegend="0"/>
   <referencedLayers/>
   <fieldConfiguration>
-    <field configurationFlags="None" name="uav">
+    <field name="uav" configurationFlags="None">
       <editWidget type="">
         <config>
           <Option/>
@@ -2912,20 +2912,20 @@
     </field>
   </fieldConfiguration>
   <aliases>
-    <alias field="uav" name="" index="0"/>
+    <alias field="uav" index="0" name=""/>
   </aliases>
   <defaults>
-    <default applyOnUpdate="0" expression="" field="uav"/>
+    <default field="uav" expression="" applyOnUpdate="0"/>
   </defaults>
   <constraints>
-    <constraint exp_strength="0" constraints="0" notnull_strength="0" unique_strength="0" field="uav"/>
+    <constraint field="uav" exp_strength="0" unique_strength="0" constraints="0" notnull_strength="0"/>
   </constraints>
   <constraintExpressions>
-    <constraint desc="" field="uav" exp=""/>
+    <constraint field="uav" desc="" exp=""/>
   </constraintExpressions>
   <expressionfields/>
   <attributeactions/>
-  <attributetableconfig sortOrder="0" actionWidgetStyle="dropDown" sortExpression="">
+  <attributetableconfig sortOrder="0" sortExpression="" actionWidgetStyle="dropDown">
     <columns/>
   </attributetableconfig>
   <conditionalstyles>

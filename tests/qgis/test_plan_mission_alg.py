@@ -173,3 +173,27 @@ def test_cancel_stops_the_solver_within_seconds(plugin):
     with pytest.raises(QgsProcessingException, match="Cancel"):
         processing.run("uavcoverage:planmission", params, feedback=feedback)
     assert time.monotonic() - started < 2.0 + 5.0
+
+
+def test_rendered_picture_shows_every_uav_colour(sample_plan, tmp_path):
+    from qgis.PyQt.QtGui import QColor, QImage
+
+    from uavcoverage.plugin.core.palette import uav_color
+    from uavcoverage.plugin.processing.render import render_layers
+
+    _, result = sample_plan
+    plan = layers(result, "OUTPUT_WAYPOINTS", "OUTPUT_ROUTES", "OUTPUT_ROWS")
+    path = str(tmp_path / "plan.png")
+    render_layers(plan, path, width=600, height=450)
+    image = QImage(path)
+    assert not image.isNull() and (image.width(), image.height()) == (600, 450)
+    counts = {}
+    for y in range(0, image.height(), 2):
+        for x in range(0, image.width(), 2):
+            rgb = image.pixelColor(x, y).getRgb()[:3]
+            counts[rgb] = counts.get(rgb, 0) + 1
+    assert len(counts) > 10, "the picture is blank"
+    for k in range(1, result["UAVS_USED"] + 1):
+        target = QColor(uav_color(k)).getRgb()[:3]
+        near = sum(n for rgb, n in counts.items() if max(abs(a - b) for a, b in zip(rgb, target)) <= 12)
+        assert near >= 50, f"UAV {k}'s colour {uav_color(k)} is missing from the picture"
