@@ -1,0 +1,359 @@
+"""The routing MILP of §3.2 (eqs. 5–16), written as the paper writes it, in PuLP.
+
+Nodes use the 0-based numbering of :mod:`.graph` (0 = base, row r: start 2r − 1, end 2r);
+UAV slots are 0-based too, slot k − 1 being the paper's UAV k. Variables:
+
+- ``X[k, i, j]`` binary, i ≠ j: UAV k flies from node i to node j;
+- ``V`` continuous: the longest UAV time (the min-max objective of eq. 5);
+- ``d[k]`` continuous: the setup delay of UAV k when launched (eq. 7);
+- ``u[i]`` integer, i ≥ 1: the MTZ order of eq. 11, bounded to 1 … N − 1 (every tour has at
+  most N − 1 non-base nodes, so the bounds cut no tour and help the solver);
+- ``m`` integer: the number of UAVs launched (eqs. 15–16).
+
+Two constraints beyond eqs. 5–16: each UAV leaves the base at most once, and UAV k launches
+only if UAV k − 1 does. Together they make "UAV k is the k-th launched" true, which eq. 7's
+``ceil(k/O)`` assumes. For identical UAVs they change no optimum; for a mixed fleet they make
+the order of the fleet table the launch order.
+
+Valid inequalities, which cut off no set of tours, give the LP relaxation a useful bound on
+V (without them a fractionally launched UAV pays a fraction of its setup delay, and even the
+8-row example of §3.2 is not proven optimal in minutes): UAV 1 launches (some UAV must, and
+the launch order makes it UAV 1); V ≥ B(m) for the number m of UAVs launched, written
+linearly with the launch indicators y_k = Σ_j X_1j^k as V ≥ Σ_m B(m)·(y_m − y_{m+1}) (see
+:func:`_launch_count_bounds`); and a UAV that is not launched neither flies (flight ≤ L_k·y_k)
+nor enters any node (Σ_i X_ij^k ≤ y_k).
+"""
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import pairwise
+
+import numpy as np
+import pulp
+
+from .graph import (
+    BASE_NODE,
+    end_node,
+    flight_lower_bound,
+    path_time,
+    row_count,
+    start_node,
+)
+from .solvers import INFEASIBLE, NO_SOLUTION, make_solver, solve
+
+OBJECTIVES = ("minmax", "minmax+count", "minmax+mean")
+DEFAULT_RHO = 0.01
+"""Weight of the second term of the §3.2 heuristic objectives: seconds per launched UAV for
+``V + ρ·m``, a plain factor for ``V + ρ·mean(T_k)`` (small: V stays the main aim)."""
+
+
+@dataclass(frozen=True)
+class RoutingInstance:
+    times: np.ndarray
+    """(M, N, N) seconds: travel time of UAV k from node i to node j, C_ij / V_ij^k."""
+    setup_delays: np.ndarray
+    """(M,) seconds: d_k when UAV k is launched, t_s·ceil(k/O) (eq. 7)."""
+    batteries: np.ndarray
+    """(M,) seconds: L_k (eq. 8)."""
+    avoid_diagonals: bool = True
+    """Add eqs. 13–14 (legs between rows join ends on the same side of the area)."""
+    uav_count: int | None = None
+    """Force m (eq. 15) to this value; None lets the model choose m ≤ M."""
+    enforce_row_traversal: bool = True
+    """Eq. 12; False only to show what the model does without it (Fig. 6a)."""
+
+    def __post_init__(self):
+        times = np.asarray(self.times, dtype=float)
+        if times.ndim != 3 or times.shape[1] != times.shape[2]:
+            raise ValueError(f"times must be (M, N, N), got shape {times.shape}")
+        row_count(times.shape[1])
+        slots = times.shape[0]
+        if np.shape(self.setup_delays) != (slots,) or np.shape(self.batteries) != (slots,):
+            raise ValueError("setup_delays and batteries need one value per UAV slot of times")
+        if self.uav_count is not None and not 1 <= self.uav_count <= slots:
+            raise ValueError(f"uav_count must be 1 … {slots}, got {self.uav_count}")
+
+    @property
+    def slot_count(self) -> int:
+        """M: the UAV slots of the model."""
+        return int(np.shape(self.times)[0])
+
+    @property
+    def node_count(self) -> int:
+        """N = 2R + 1."""
+        return int(np.shape(self.times)[1])
+
+    def land_time(self, slot: int, tour: tuple[int, ...]) -> float:
+        """T_k of eq. 6 for ``tour`` flown by ``slot``: setup delay plus flight; 0 if not launched."""
+        if not tour:
+            return 0.0
+        return float(self.setup_delays[slot]) + path_time(np.asarray(self.times[slot]), tour)
+
+
+@dataclass(frozen=True)
+class RoutingResult:
+    tours: tuple[tuple[int, ...], ...]
+    """Per slot k: node indices base → … → base, () if UAV k is not launched."""
+    objective_s: float | None
+    """Mission time V of these tours (max_k T_k), whatever the objective; None without tours."""
+    lower_bound_s: float | None
+    """Proven lower bound on V, None when the solver gave none."""
+    status: str
+    """"optimal", "time limit", "infeasible" or "no solution" (see :mod:`.solvers`)."""
+    gap: float | None
+    """(V − lower bound) / V, None without a bound."""
+
+
+def _variable(problem: pulp.LpProblem, name: str, low: float | None, up: float | None, category: str):
+    """A variable of ``problem``, with pulp ≥ 3.3's ``add_variable`` when it exists (pulp 2 lacks it)."""
+    add = getattr(problem, "add_variable", None)
+    if add is not None:
+        return add(name, low, up, category)
+    return pulp.LpVariable(name, low, up, category)
+
+
+class _Model:
+    """The PuLP problem of eqs. 5–16 for one instance, and its variables."""
+
+    def __init__(self, instance: RoutingInstance, objective: str, rho: float):
+        times = np.asarray(instance.times, dtype=float)
+        slots, nodes = instance.slot_count, instance.node_count
+        rows = row_count(nodes)
+        self.instance = instance
+        problem = pulp.LpProblem("coverage_routing", pulp.LpMinimize)
+        arcs = [(i, j) for i in range(nodes) for j in range(nodes) if i != j]
+        x = {(k, i, j): _variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
+             for k in range(slots) for i, j in arcs}
+        longest = _variable(problem, "V", 0, None, pulp.LpContinuous)
+        delay = [_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
+        order = {i: _variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger) for i in range(1, nodes)}
+        launched = _variable(problem, "m", 0, slots, pulp.LpInteger)
+
+        flight = [pulp.lpSum(times[k, i, j] * x[k, i, j] for i, j in arcs if times[k, i, j] != 0)
+                  for k in range(slots)]
+        leaves_base = [pulp.lpSum(x[k, BASE_NODE, j] for j in range(1, nodes)) for k in range(slots)]
+        land = [flight[k] + delay[k] for k in range(slots)]
+
+        # (5) and the §3.2 weighted variants
+        if objective == "minmax":
+            problem += longest
+        elif objective == "minmax+count":
+            problem += longest + rho * launched
+        else:
+            problem += longest + (rho / slots) * pulp.lpSum(land)
+
+        for k in range(slots):
+            problem += land[k] <= longest, f"eq6_time_{k}"
+            problem += delay[k] == float(instance.setup_delays[k]) * leaves_base[k], f"eq7_setup_{k}"
+            problem += flight[k] <= float(instance.batteries[k]), f"eq8_battery_{k}"
+            problem += leaves_base[k] <= 1, f"one_launch_{k}"
+            if k > 0:
+                problem += leaves_base[k] <= leaves_base[k - 1], f"launch_order_{k}"
+        for j in range(1, nodes):  # (9)
+            problem += pulp.lpSum(x[k, i, j] for k in range(slots) for i in range(nodes) if i != j) == 1, \
+                f"eq9_enter_{j}"
+        for k in range(slots):  # (10)
+            for p in range(nodes):
+                entering = pulp.lpSum(x[k, i, p] for i in range(nodes) if i != p)
+                leaving = pulp.lpSum(x[k, p, j] for j in range(nodes) if j != p)
+                problem += entering - leaving == 0, f"eq10_flow_{k}_{p}"
+        for i in range(1, nodes):  # (11)
+            for j in range(1, nodes):
+                if i != j:
+                    problem += (order[i] - order[j] + nodes * pulp.lpSum(x[k, i, j] for k in range(slots))
+                                <= nodes - 1), f"eq11_mtz_{i}_{j}"
+        starts = [start_node(r) for r in range(1, rows + 1)]
+        ends = [end_node(r) for r in range(1, rows + 1)]
+        for s, e in zip(starts, ends):
+            forward = pulp.lpSum(x[k, s, e] for k in range(slots))
+            backward = pulp.lpSum(x[k, e, s] for k in range(slots))
+            if instance.enforce_row_traversal:  # (12)
+                problem += forward + backward == 1, f"eq12_row_{s}"
+            if instance.avoid_diagonals:
+                # (13): flown start → end, the UAV leaves the end for another end or the base
+                problem += forward == pulp.lpSum(
+                    x[k, e, j] for k in range(slots) for j in [BASE_NODE, *ends] if j != e), f"eq13_{s}"
+                # (14): flown end → start, it leaves the start for another start or the base
+                problem += backward == pulp.lpSum(
+                    x[k, s, j] for k in range(slots) for j in [BASE_NODE, *starts] if j != s), f"eq14_{s}"
+        problem += leaves_base[0] == 1, "first_uav_launches"
+        count_bounds = _launch_count_bounds(instance)
+        problem += longest >= pulp.lpSum(
+            count_bounds[k] * (leaves_base[k] - (leaves_base[k + 1] if k + 1 < slots else 0))
+            for k in range(slots)), "bound_by_count"
+        for k in range(slots):
+            problem += flight[k] <= float(instance.batteries[k]) * leaves_base[k], f"flies_if_launched_{k}"
+            for j in range(1, nodes):
+                problem += pulp.lpSum(x[k, i, j] for i in range(nodes) if i != j) <= leaves_base[k], \
+                    f"visits_if_launched_{k}_{j}"
+        problem += launched == pulp.lpSum(leaves_base), "eq15_count"
+        problem += launched <= slots, "eq16_count_max"
+        if instance.uav_count is not None:
+            problem += launched == instance.uav_count, "forced_count"
+        self.problem = problem
+        self.x, self.longest, self.delay, self.order, self.launched = x, longest, delay, order, launched
+        self.count_bounds = count_bounds
+
+    def set_start(self, tours: tuple[tuple[int, ...], ...]) -> None:
+        """Give every variable the value of these tours (a MIP start; the solver checks it)."""
+        instance = self.instance
+        for variable in self.x.values():
+            variable.setInitialValue(0)
+        for variable in self.order.values():
+            variable.setInitialValue(1)
+        for k, tour in enumerate(tours):
+            self.delay[k].setInitialValue(float(instance.setup_delays[k]) if tour else 0.0)
+            for position, (a, b) in enumerate(pairwise(tour), start=1):
+                self.x[k, a, b].setInitialValue(1)
+                if b != BASE_NODE:
+                    self.order[b].setInitialValue(position)
+        used = sum(1 for tour in tours if tour)
+        self.launched.setInitialValue(used)
+        mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+        self.longest.setInitialValue(max(mission, self.count_bounds[used - 1]))
+
+    def tours(self) -> tuple[tuple[int, ...], ...] | None:
+        """Follow X from the base for every slot; None if the values do not form tours."""
+        instance = self.instance
+        nodes = instance.node_count
+        successor: list[dict[int, int]] = [{} for _ in range(instance.slot_count)]
+        for (k, i, j), variable in self.x.items():
+            if (variable.varValue or 0.0) > 0.5:
+                if i in successor[k]:
+                    return None
+                successor[k][i] = j
+        tours = []
+        for nexts in successor:
+            if BASE_NODE not in nexts:
+                tours.append(())
+                continue
+            tour = [BASE_NODE]
+            while len(tour) <= nodes:
+                tour.append(nexts.get(tour[-1], -1))
+                if tour[-1] in (BASE_NODE, -1):
+                    break
+            if tour[-1] != BASE_NODE:
+                return None
+            tours.append(tuple(tour))
+        visited = sorted(node for tour in tours for node in tour[1:-1])
+        return tuple(tours) if visited == list(range(1, nodes)) else None
+
+
+def contiguous_tours(instance: RoutingInstance) -> tuple[tuple[int, ...], ...] | None:
+    """A simple feasible solution: UAVs 1 … m fly consecutive blocks of rows (list order) back
+    and forth, each row in the other direction from the one before, so every leg between
+    rows joins ends on the same side (eqs. 13–14 hold). Blocks and m minimise the longest T_k
+    by dynamic programming over (UAV, rows covered); None when no such split fits the batteries.
+    """
+    times = np.asarray(instance.times, dtype=float)
+    rows, slots = row_count(instance.node_count), instance.slot_count
+    best = np.full((slots + 1, rows + 1), np.inf)
+    best[0, 0] = 0.0
+    choice: dict[tuple[int, int], tuple[int, bool]] = {}
+    for k in range(1, slots + 1):
+        own = times[k - 1]
+        delay, battery = float(instance.setup_delays[k - 1]), float(instance.batteries[k - 1])
+        for first in range(1, rows + 1):
+            if not np.isfinite(best[k - 1, first - 1]):
+                continue
+            for reverse_first in (False, True):
+                flight, exit_node = 0.0, BASE_NODE
+                for last in range(first, rows + 1):
+                    a, b = _row_pass(last, reverse_first != ((last - first) % 2 == 1))
+                    flight += own[exit_node, a] + own[a, b]
+                    exit_node = b
+                    total = flight + own[b, BASE_NODE]
+                    land = max(best[k - 1, first - 1], delay + total)
+                    if total <= battery and land < best[k, last]:
+                        best[k, last] = land
+                        choice[k, last] = (first, reverse_first)
+    counts = [instance.uav_count] if instance.uav_count is not None else range(1, slots + 1)
+    used = min(counts, key=lambda m: best[m, rows])
+    if not np.isfinite(best[used, rows]):
+        return None
+    tours: list[tuple[int, ...]] = [()] * slots
+    last = rows
+    for k in range(used, 0, -1):
+        first, reverse_first = choice[k, last]
+        nodes = [BASE_NODE]
+        for position in range(first, last + 1):
+            nodes.extend(_row_pass(position, reverse_first != ((position - first) % 2 == 1)))
+        tours[k - 1] = (*nodes, BASE_NODE)
+        last = first - 1
+    return tuple(tours)
+
+
+def _row_pass(position: int, reverse: bool) -> tuple[int, int]:
+    """The two nodes of the row at ``position`` in flight order."""
+    s, e = start_node(position), end_node(position)
+    return (e, s) if reverse else (s, e)
+
+
+def _launch_count_bounds(instance: RoutingInstance) -> list[float]:
+    """B(m) for m = 1 … M: a lower bound on V when exactly UAVs 1 … m are launched.
+
+    V ≥ T_m ≥ d_m + the shortest flight that covers one row, and V ≥ the mean of T_1 … T_m,
+    which is at least (the total flight lower bound of :func:`.graph.flight_lower_bound`
+    + d_1 + … + d_m) / m.
+    """
+    times = np.asarray(instance.times, dtype=float)
+    delays = np.asarray(instance.setup_delays, dtype=float)
+    rows = range(1, row_count(instance.node_count) + 1)
+    bounds = []
+    for m in range(1, instance.slot_count + 1):
+        own = times[m - 1]
+        shortest_row = min(min(own[start_node(r), end_node(r)], own[end_node(r), start_node(r)])
+                           for r in rows)
+        alone = delays[m - 1] + shortest_row + own[BASE_NODE, 1:].min() + own[1:, BASE_NODE].min()
+        mean = (flight_lower_bound(times, m) + delays[:m].sum()) / m
+        bounds.append(float(max(alone, mean)))
+    return bounds
+
+
+def _bound_on_mission_time(bound: float | None, objective: str, rho: float,
+                           instance: RoutingInstance) -> float | None:
+    """Turn a bound on the objective into one on V: ``V + ρ·m`` with m ≤ M (or the forced m),
+    ``V + ρ·mean(T_k)`` with mean(T_k) ≤ V."""
+    if bound is None:
+        return None
+    if objective == "minmax+count":
+        bound -= rho * (instance.uav_count or instance.slot_count)
+    elif objective == "minmax+mean":
+        bound /= 1.0 + rho
+    return max(bound, 0.0)
+
+
+def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s: float, mip_gap: float,
+                      is_canceled: Callable[[], bool], objective: str = "minmax",
+                      rho: float = DEFAULT_RHO,
+                      initial_tours: tuple[tuple[int, ...], ...] | None = None) -> RoutingResult:
+    """Solve eqs. 5–16 for ``instance`` and return one tour per UAV slot.
+
+    ``objective``: "minmax" (eq. 5), "minmax+count" (V + ρ·m) or "minmax+mean"
+    (V + ρ·mean(T_k), the mean over all M slots so it stays linear), the first strategy of
+    §3.2. A solve stopped by the time limit returns its best tours with status "time limit";
+    "infeasible" and "no solution" return no tours. Raises SolveCancelled on cancel.
+
+    The solver starts from ``initial_tours`` (one per slot, instance numbering) when given,
+    else from :func:`contiguous_tours`, so a short time limit still returns a plan whenever
+    that simple one fits the batteries.
+    """
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
+    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled)
+    model = _Model(instance, objective, rho)
+    start = initial_tours if initial_tours is not None else contiguous_tours(instance)
+    if start is not None:
+        model.set_start(start)
+    outcome = solve(model.problem, solver)
+    tours = model.tours() if outcome.status not in (INFEASIBLE, NO_SOLUTION) else None
+    if tours is None:
+        status = outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION
+        return RoutingResult((), None, None, status, None)
+    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+    bound = _bound_on_mission_time(outcome.bound, objective, rho, instance)
+    if bound is None:
+        return RoutingResult(tours, mission, None, outcome.status, None)
+    bound = min(bound, mission)
+    gap = (mission - bound) / mission if mission > 0 else 0.0
+    return RoutingResult(tours, mission, bound, outcome.status, gap)

@@ -1,0 +1,196 @@
+"""An independent check of a :class:`MissionPlan`, from its waypoints and the fleet alone.
+
+It shares no code with the planner (graph, MILP, orchestration): every number the plan
+reports is recomputed here from the waypoint coordinates and the UAV speeds (``math.hypot /
+speed``), or from ``leg_time`` when the caller works with given travel times instead of
+geometry, and from the launch rule of eq. 7 (UAV k takes off at t_s·ceil(k/O)).
+"""
+
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from itertools import pairwise
+from math import ceil, hypot
+
+from .fleet import Fleet
+from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
+from .rows import Point, Row
+from .text import tr
+
+LegTime = Callable[[UavRoute, Waypoint, Waypoint], float]
+"""Seconds the route's UAV needs from one waypoint to the next."""
+
+RELATIVE_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class ValidationReport:
+    problems: tuple[str, ...]
+    """One sentence per thing that is wrong; empty when the plan holds."""
+    flight_times_s: tuple[float, ...]
+    """Recomputed flight time of each route, in the plan's route order."""
+    land_times_s: tuple[float, ...]
+    """Recomputed landing time (setup delay + flight) of each route."""
+    mission_time_s: float
+    """Recomputed latest landing."""
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+def _close(a: float, b: float) -> bool:
+    return abs(a - b) <= RELATIVE_TOLERANCE * max(abs(a), abs(b), 1.0)
+
+
+def _same_point(a: Point, b: Point) -> bool:
+    return _close(a[0], b[0]) and _close(a[1], b[1])
+
+
+def _distance(a: Waypoint, b: Waypoint) -> float:
+    return hypot(b.xy[0] - a.xy[0], b.xy[1] - a.xy[1])
+
+
+def _geometric_leg_time(route: UavRoute, a: Waypoint, b: Waypoint) -> float:
+    return _distance(a, b) / route.uav.speed_ms
+
+
+class _Check:
+    def __init__(self, plan: MissionPlan, rows: Sequence[Row], fleet: Fleet, leg_time: LegTime):
+        self.plan = plan
+        self.rows = {row.row_id: row for row in rows}
+        self.fleet = fleet
+        self.leg_time = leg_time
+        self.problems: list[str] = []
+        self.flown: Counter[int] = Counter()
+
+    def say(self, text: str) -> None:
+        self.problems.append(text)
+
+    def compare(self, what: str, k: int, reported: float, expected: float) -> None:
+        if not _close(reported, expected):
+            self.say(tr("UAV {k}: {what} is {reported:.6f}, recomputed {expected:.6f}.").format(
+                k=k, what=what, reported=reported, expected=expected))
+
+    def fleet_use(self) -> None:
+        orders = [route.launch_order for route in self.plan.routes]
+        if orders != list(range(1, len(orders) + 1)):
+            self.say(tr("Launch orders are {orders}, not 1 … {count}.").format(
+                orders=orders, count=len(orders)))
+        available = Counter(self.fleet.uavs)
+        for uav, times in Counter(route.uav for route in self.plan.routes).items():
+            if times > available[uav]:
+                self.say(tr("{name} flies {times} routes; the fleet has it {count} time(s).").format(
+                    name=uav.name, times=times, count=available[uav]))
+
+    def route(self, route: UavRoute) -> tuple[float, float]:
+        """Check one route; return its recomputed (flight time, landing time)."""
+        k = route.launch_order
+        operators, setup = self.fleet.operators, self.fleet.setup_time_s
+        delay = setup * ceil(k / operators)
+        self.compare(tr("setup delay"), k, route.setup_delay_s, delay)
+        self.compare(tr("setup start"), k, route.setup_start_s, setup * (ceil(k / operators) - 1))
+        if route.operator != (k - 1) % operators + 1:
+            self.say(tr("UAV {k}: operator is {operator}, expected {expected}.").format(
+                k=k, operator=route.operator, expected=(k - 1) % operators + 1))
+        self.waypoints(route)
+        legs = [self.leg_time(route, a, b) for a, b in pairwise(route.waypoints)]
+        flight = sum(legs)
+        self.compare(tr("flight time"), k, route.flight_time_s, flight)
+        length = sum(_distance(a, b) for a, b in pairwise(route.waypoints))
+        self.compare(tr("length"), k, route.length_m, length)
+        self.compare(tr("landing time"), k, route.land_s, delay + flight)
+        clock = delay
+        for index, (waypoint, leg) in enumerate(zip(route.waypoints, [0.0, *legs])):
+            clock += leg
+            if not _close(waypoint.eta_s, clock):
+                self.say(tr("UAV {k}: waypoint {index} has ETA {eta:.3f} s, recomputed {expected:.3f} s.")
+                         .format(k=k, index=index + 1, eta=waypoint.eta_s, expected=clock))
+        battery = route.uav.max_flight_s
+        if flight > battery * (1 + RELATIVE_TOLERANCE):
+            self.say(tr("UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min.").format(
+                k=k, flight=flight / 60, battery=battery / 60))
+        return flight, delay + flight
+
+    def waypoints(self, route: UavRoute) -> None:
+        k, waypoints = route.launch_order, route.waypoints
+        if len(waypoints) < 4 or len(waypoints) % 2:
+            self.say(tr("UAV {k}: {count} waypoints cannot be base, row ends in pairs, base.").format(
+                k=k, count=len(waypoints)))
+            if not waypoints:
+                return
+        for end in (waypoints[0], waypoints[-1]):
+            if end.kind != BASE or not _same_point(end.xy, self.plan.base):
+                self.say(tr("UAV {k}: the route does not start and end at the base.").format(k=k))
+                break
+        visits = []
+        inner = waypoints[1:-1]
+        for index in range(0, len(inner) - 1, 2):
+            visit = self.row_pass(k, index + 2, inner[index], inner[index + 1])
+            if visit is not None:
+                visits.append(visit)
+        if tuple(visits) != route.rows:
+            self.say(tr("UAV {k}: its row list does not match its waypoints.").format(k=k))
+
+    def row_pass(self, k: int, number: int, first: Waypoint, second: Waypoint) -> RowVisit | None:
+        """The row flown end to end from waypoint ``number`` (1-based) to the next; None (and a
+        problem) when the two waypoints are not a row's two ends."""
+        row = self.rows.get(first.row_id)
+        pair = (first.kind, second.kind) == (ROW_START, ROW_END) and first.row_id == second.row_id
+        if not pair or row is None:
+            self.say(tr("UAV {k}: waypoints {a} ({kind_a}, row {row_a}) and {b} ({kind_b}, row {row_b}) are "
+                        "not the two ends of one row.").format(
+                k=k, a=number, kind_a=first.kind, row_a=first.row_id,
+                b=number + 1, kind_b=second.kind, row_b=second.row_id))
+            return None
+        if _same_point(first.xy, row.start) and _same_point(second.xy, row.end):
+            reversed_ = False
+        elif _same_point(first.xy, row.end) and _same_point(second.xy, row.start):
+            reversed_ = True
+        else:
+            self.say(tr("UAV {k}: the waypoints of row {row} are not at that row's two ends.").format(
+                k=k, row=row.row_id))
+            return None
+        self.flown[row.row_id] += 1
+        return RowVisit(row.row_id, reversed_)
+
+    def coverage(self) -> None:
+        for row_id in self.rows:
+            if self.flown[row_id] != 1:
+                self.say(tr("Row {row} is flown {times} times instead of once.").format(
+                    row=row_id, times=self.flown[row_id]))
+
+    def summary(self, mission: float) -> None:
+        if not _close(self.plan.mission_time_s, mission):
+            self.say(tr("The mission time is {reported:.3f} s, recomputed {expected:.3f} s.").format(
+                reported=self.plan.mission_time_s, expected=mission))
+        lower, gap = self.plan.lower_bound_s, self.plan.gap
+        if lower is not None and lower > mission * (1 + RELATIVE_TOLERANCE):
+            self.say(tr("The lower bound {lower:.3f} s is above the mission time {mission:.3f} s.").format(
+                lower=lower, mission=mission))
+        if lower is None or gap is None or mission <= 0:
+            return
+        if not _close(gap, (mission - lower) / mission):
+            self.say(tr("The gap {gap:.6f} does not follow from the mission time and the lower bound.")
+                     .format(gap=gap))
+
+
+def validate_plan(plan: MissionPlan, rows: Sequence[Row], fleet: Fleet,
+                  leg_time: LegTime | None = None) -> ValidationReport:
+    """Recompute and check ``plan`` against ``rows`` and ``fleet``.
+
+    Checks that launch orders are 1 … m, each route starts and ends at the base and flies rows
+    end to end (two consecutive waypoints at a row's two ends), every row is flown exactly once,
+    each battery holds (eq. 8), and every reported number (setup delay and start, operator,
+    flight time, length, ETAs, landing, mission time, gap) matches the recomputation to 1e-6
+    relative. ``leg_time`` replaces straight-line distance / speed for the flight legs.
+    """
+    check = _Check(plan, rows, fleet, leg_time or _geometric_leg_time)
+    check.fleet_use()
+    times = [check.route(route) for route in plan.routes]
+    check.coverage()
+    flights = tuple(flight for flight, _ in times)
+    lands = tuple(land for _, land in times)
+    mission = max(lands, default=0.0)
+    check.summary(mission)
+    return ValidationReport(tuple(check.problems), flights, lands, mission)
