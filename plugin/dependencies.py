@@ -3,6 +3,7 @@
 Pure Python, no QGIS: the provider imports this to decide, per algorithm, whether it can run
 (``canExecute``), so a missing package never breaks QGIS, it only greys out what needs it.
 """
+from __future__ import annotations
 
 from dataclasses import dataclass
 from importlib import import_module
@@ -20,7 +21,7 @@ class Requirement:
         """None when importable (and new enough), else the reason in words."""
         try:
             mod = import_module(self.module)
-        except Exception as exc:  # ImportError, or a broken install raising something else
+        except Exception as exc:  # noqa: BLE001 (ImportError, or a broken install raising anything)
             return tr("{module} is not installed ({reason})").format(module=self.module, reason=str(exc))
         version = str(getattr(mod, "__version__", "0"))
         major = int(version.split(".")[0]) if version.split(".")[0].isdigit() else 0

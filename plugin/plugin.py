@@ -1,4 +1,5 @@
 """The object QGIS creates for the plugin: registers the Processing provider and the translation."""
+from __future__ import annotations
 
 import os
 import sys
@@ -48,14 +49,14 @@ class UavCoveragePlugin:
                 QCoreApplication.installTranslator(self.translator)
         set_translator(lambda text: QCoreApplication.translate(TRANSLATION_CONTEXT, text))
 
-    def initProcessing(self):  # noqa: N802 (QGIS hook; the only one qgis_process calls)
+    def initProcessing(self):
         if self.provider is None:
             from .processing.provider import UavCoverageProvider
 
             self.provider = UavCoverageProvider()
             QgsApplication.processingRegistry().addProvider(self.provider)
 
-    def initGui(self):  # noqa: N802 (QGIS hook)
+    def initGui(self):
         self.initProcessing()
 
     def unload(self):

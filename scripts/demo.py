@@ -34,7 +34,6 @@ def base_point_text() -> str:
 
 def render_picture(result) -> None:
     from qgis.core import QgsVectorLayer
-
     from uavcoverage.plugin.processing.render import render_layers
     from uavcoverage.plugin.processing.styling import style_path
 

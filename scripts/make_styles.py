@@ -8,10 +8,9 @@ Run with the QGIS Python: ``.venv/bin/python scripts/make_styles.py``.
 
 import os
 import sys
-from pathlib import Path
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-from qgis.core import (  # noqa: E402
+from qgis.core import (
     QgsApplication,
     QgsCategorizedSymbolRenderer,
     QgsFillSymbol,
@@ -21,21 +20,20 @@ from qgis.core import (  # noqa: E402
     QgsPalLayerSettings,
     QgsRendererCategory,
     QgsRuleBasedRenderer,
-    QgsSingleSymbolRenderer,
     QgsSimpleLineSymbolLayer,
     QgsSimpleMarkerSymbolLayer,
+    QgsSingleSymbolRenderer,
     QgsTextBufferSettings,
     QgsTextFormat,
     QgsUnitTypes,
     QgsVectorLayer,
     QgsVectorLayerSimpleLabeling,
 )
-from qgis.PyQt.QtGui import QColor  # noqa: E402
-
-from qgis_session import REPO, stage_package  # noqa: E402
+from qgis.PyQt.QtGui import QColor
+from qgis_session import REPO, stage_package
 
 stage_package()
-from uavcoverage.plugin.core.palette import uav_color  # noqa: E402
+from uavcoverage.plugin.core.palette import uav_color
 
 STYLES = REPO / "resources" / "styles"
 CATEGORIES = 12

@@ -5,6 +5,7 @@ A levelled camera with a sensor ``l`` mm wide behind a lens of focal length ``f`
 The same similar triangles give the footprint length along the track, the ground sample
 distance and the along-track spacing of photos for a given front overlap.
 """
+from __future__ import annotations
 
 from dataclasses import dataclass
 from math import isfinite

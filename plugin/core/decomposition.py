@@ -12,6 +12,7 @@
 Clipping is a scanline pass over the polygon's edges (even–odd rule, half-open in y), all
 lines at once in numpy, so the cost grows with vertices plus crossings, not their product.
 """
+from __future__ import annotations
 
 from dataclasses import dataclass
 from math import atan2, cos, degrees, isfinite, radians, sin
@@ -135,7 +136,7 @@ class _RowFrame:
     origin: np.ndarray
 
     @classmethod
-    def for_heading(cls, heading_deg: float, area: BaseGeometry) -> "_RowFrame":
+    def for_heading(cls, heading_deg: float, area: BaseGeometry) -> _RowFrame:
         x0, y0, x1, y1 = area.bounds  # rotating about the area keeps the coordinates small and precise
         # sin/cos of a quarter turn come out as 6e-17, not 0: snap them so axis-aligned rows stay exact.
         angle = radians(heading_deg)

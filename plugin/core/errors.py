@@ -3,6 +3,7 @@
 Every message names what the user set (the parameter) and what would fix it, so the
 Processing layer can show it as it is, without a traceback.
 """
+from __future__ import annotations
 
 
 class PlanningError(ValueError):

@@ -4,6 +4,7 @@ Pure data, metres and seconds. The launch schedule follows eq. 7: the operators 
 preparing at t = 0, UAV k (the k-th launched) takes off at ``d_k`` and lands at ``d_k`` plus
 its flight time; the mission time is the latest landing (the ``V`` of eqs. 5–6).
 """
+from __future__ import annotations
 
 from dataclasses import dataclass
 

@@ -5,6 +5,7 @@ reports is recomputed here from the waypoint coordinates and the UAV speeds (``m
 speed``), or from ``leg_time`` when the caller works with given travel times instead of
 geometry, and from the launch rule of eq. 7 (UAV k takes off at t_s·ceil(k/O)).
 """
+from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Callable, Sequence

@@ -7,6 +7,7 @@ never as a traceback.
 """
 
 import os
+from typing import ClassVar
 
 from qgis.core import QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterNumber
 from qgis.PyQt.QtGui import QIcon
@@ -56,7 +57,7 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     title = ""
     summary = ""
     requirements = GEOMETRY
-    styles: dict[str, str] = {}
+    styles: ClassVar[dict[str, str]] = {}
     """Output parameter name → style name in resources/styles (without .qml)."""
 
     def __init__(self):
@@ -66,16 +67,16 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     def name(self):
         return self.algorithm_id
 
-    def displayName(self):  # noqa: N802 (QGIS API)
+    def displayName(self):
         return tr(self.title)
 
-    def createInstance(self):  # noqa: N802 (QGIS API)
+    def createInstance(self):
         return type(self)()
 
     def icon(self):
         return QIcon(ICON_PATH)
 
-    def shortHelpString(self):  # noqa: N802 (QGIS API)
+    def shortHelpString(self):
         lines = [tr(self.summary), ""]
         for param in self.parameterDefinitions():
             if param.help():
@@ -85,11 +86,11 @@ class UavAlgorithm(QgsProcessingAlgorithm):
             lines += ["", f"<b>{missing}</b>"]
         return "<br>".join(lines)
 
-    def canExecute(self):  # noqa: N802 (QGIS API)
+    def canExecute(self):
         missing = missing_message(self.requirements)
         return (False, missing) if missing else (True, "")
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802 (QGIS API)
+    def checkParameterValues(self, parameters, context):
         """Out-of-range numbers get a message naming the parameter and the allowed range."""
         for param in self.parameterDefinitions():
             if not isinstance(param, QgsProcessingParameterNumber) or parameters.get(param.name()) in (None, ""):
@@ -114,7 +115,7 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(param)
         return param
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS API)
+    def processAlgorithm(self, parameters, context, feedback):
         missing = missing_message(self.requirements)
         if missing:
             raise QgsProcessingException(missing)
@@ -128,7 +129,7 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         attach_post_processors(context, self._styled_outputs)
         return results
 
-    def postProcessAlgorithm(self, context, feedback):  # noqa: N802 (QGIS API)
+    def postProcessAlgorithm(self, context, feedback):
         embed_default_styles(context, self._styled_outputs, feedback)
         return {}
 

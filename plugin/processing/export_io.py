@@ -1,4 +1,7 @@
 """Read the route and waypoint layers of a plan (as ``planmission`` writes them) into export records."""
+from __future__ import annotations
+
+import math
 
 from qgis.core import QgsCoordinateReferenceSystem, QgsCoordinateTransform, QgsGeometry
 
@@ -26,6 +29,13 @@ def _to_wgs84(source, context) -> QgsCoordinateTransform:
     return QgsCoordinateTransform(source.sourceCrs(), WGS84, context.transformContext())
 
 
+def _optional_int(value) -> int | None:
+    """An integer attribute that may be NULL (None, '' or NaN, depending on the provider)."""
+    if value in (None, "") or (isinstance(value, float) and math.isnan(value)):
+        return None
+    return int(value)
+
+
 def _waypoints_by_uav(source, context) -> dict[int, list[ExportWaypoint]]:
     transform = _to_wgs84(source, context)
     by_uav: dict[int, list[ExportWaypoint]] = {}
@@ -34,7 +44,7 @@ def _waypoints_by_uav(source, context) -> dict[int, list[ExportWaypoint]]:
         row_id = feature["row_id"]
         by_uav.setdefault(int(feature["uav"]), []).append(ExportWaypoint(
             int(feature["seq"]), point.x(), point.y(), float(feature["alt_m"]), str(feature["kind"]),
-            None if row_id in (None, "") or row_id != row_id else int(row_id), float(feature["eta_min"])))
+            _optional_int(row_id), float(feature["eta_min"])))
     return {uav: sorted(points, key=lambda wp: wp.seq) for uav, points in by_uav.items()}
 
 

@@ -17,19 +17,19 @@ class UavCoverageProvider(QgsProcessingProvider):
     def name(self):
         return tr("UAV Coverage Planner")
 
-    def longName(self):  # noqa: N802 (QGIS API)
+    def longName(self):
         return tr("UAV Coverage Planner {version}").format(version=self.versionInfo())
 
-    def versionInfo(self):  # noqa: N802 (QGIS API)
+    def versionInfo(self):
         return plugin_version()
 
     def icon(self):
         return QIcon(ICON_PATH)
 
-    def svgIconPath(self):  # noqa: N802 (QGIS API)
+    def svgIconPath(self):
         return ICON_PATH if os.path.isfile(ICON_PATH) else super().svgIconPath()
 
-    def loadAlgorithms(self):  # noqa: N802 (QGIS API)
+    def loadAlgorithms(self):
         from .algorithms import ALGORITHMS
 
         for algorithm in ALGORITHMS:

@@ -1,4 +1,5 @@
 """Crossing between QGIS and the core: features → shapely geometries, shapely → QgsGeometry, CRS text."""
+from __future__ import annotations
 
 from qgis.core import QgsFeatureRequest, QgsGeometry, QgsLineString, QgsPoint
 

@@ -3,6 +3,7 @@
 Defaults are the paper's field test (§5): a Canon PowerShot ELPH 130 (6.17 mm sensor width,
 5.0 mm focal length) at 120 m with 30 % side overlap.
 """
+from __future__ import annotations
 
 import math
 from dataclasses import dataclass
@@ -18,6 +19,7 @@ from ..core.text import tr
 from . import engine
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_POLYGON
 from .qgis_io import crs_text, source_geometries
+
 
 def area_mode_labels() -> list[str]:
     return [tr("Exact area (split rows at concavities and holes)"), tr("Convex hull (the paper)")]
@@ -81,10 +83,10 @@ def add_row_parameters(alg) -> None:
 
 def photos_per_row(length_m: float, spacing_m: float | None) -> int | None:
     """Photos triggered along a row every ``spacing_m`` metres, both ends included."""
-    return None if not spacing_m else int(math.floor(length_m / spacing_m + 1e-9)) + 1
+    return None if not spacing_m else math.floor(length_m / spacing_m + 1e-9) + 1
 
 
-def row_attributes(row, area_rows: "AreaRows") -> list:
+def row_attributes(row, area_rows: AreaRows) -> list:
     """The ROW_FIELDS values of ``row``: id, graph nodes (§3.1), sweep line, length, spacing, photos."""
     return [row.row_id, row.node_a, row.node_b, row.line_index, row.length,
             area_rows.decomposition.row_spacing, photos_per_row(row.length, area_rows.photo_spacing)]

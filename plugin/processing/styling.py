@@ -6,6 +6,7 @@ the layer's default style in the file, so ``qgis_process`` results and saved fil
 """
 
 import os
+from typing import ClassVar
 
 from qgis.core import QgsProcessingLayerPostProcessorInterface, QgsProcessingUtils, QgsVectorLayer
 
@@ -20,7 +21,7 @@ def style_path(name: str) -> str:
 class StyleLoader(QgsProcessingLayerPostProcessorInterface):
     """Applies one .qml to a loaded output layer (runs in the main thread)."""
 
-    _alive = []
+    _alive: ClassVar[list] = []
     """The Python binding does not keep post-processors alive; without a reference styling is skipped."""
 
     def __init__(self, qml: str):
@@ -33,7 +34,7 @@ class StyleLoader(QgsProcessingLayerPostProcessorInterface):
         cls._alive.append(loader)
         return loader
 
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API)
+    def postProcessLayer(self, layer, context, feedback):
         if isinstance(layer, QgsVectorLayer):
             layer.loadNamedStyle(self.qml)
             layer.triggerRepaint()

@@ -4,6 +4,7 @@
 call ``qgis_process.bin``. The profile lives in a temporary folder (QGIS_CUSTOM_CONFIG_PATH) and
 the plugin is found through QGIS_PLUGINPATH, then enabled with ``plugins enable``.
 """
+from __future__ import annotations
 
 import json
 import os
@@ -42,7 +43,8 @@ class QgisProcess:
             self.env["PYTHONPATH"] = python_path
 
     def run(self, *args, timeout=300, check=True) -> subprocess.CompletedProcess:
-        done = subprocess.run([QGIS_PROCESS, *args], env=self.env, capture_output=True, text=True, timeout=timeout)
+        done = subprocess.run([QGIS_PROCESS, *args], env=self.env, capture_output=True, text=True, timeout=timeout,
+                              check=False)
         if check and done.returncode != 0:
             raise AssertionError(f"qgis_process {' '.join(args)} failed ({done.returncode}):\n{done.stdout}\n"
                                  f"{done.stderr}")

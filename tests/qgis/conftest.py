@@ -5,7 +5,6 @@ from pathlib import Path
 
 import pytest
 from qgis.core import QgsApplication, QgsVectorLayer
-
 from uavcoverage.plugin.metadata import read_metadata
 
 REPO = Path(__file__).resolve().parents[2]

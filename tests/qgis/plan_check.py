@@ -43,7 +43,7 @@ def check_plan_layers(routes, waypoints, rows, *, speed, setup_min, operators, b
         assert flight_min <= battery_min * (1 + length_rel_tol)
         lands.append(launch_min + flight_min)
         points = sorted(by_uav[k], key=lambda f: f["seq"])
-        assert [p["kind"] for p in points][0] == "base" == [p["kind"] for p in points][-1]
+        assert next(p["kind"] for p in points) == "base" == [p["kind"] for p in points][-1]
         assert len(points) == len(line)
         for point, vertex in zip(points, line):
             assert (point.geometry().asPoint().x(), point.geometry().asPoint().y()) == pytest_approx(vertex, 1e-9)

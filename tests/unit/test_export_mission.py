@@ -1,4 +1,5 @@
 """Mission files (.plan, .waypoints), the export records' checks, file names and atomic writes."""
+from __future__ import annotations
 
 import json
 import os

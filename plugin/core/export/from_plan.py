@@ -3,6 +3,7 @@
 The plan is in the local metric frame; ``to_wgs84`` maps a local (x, y) to (lon, lat). Minutes and
 percent are the user's units; the numbers are the plan's own (already checked by the validator).
 """
+from __future__ import annotations
 
 from collections.abc import Callable
 

@@ -4,6 +4,7 @@ Each folder holds the UAV's closed tour (base → rows → base) as a line and i
 their altitude above the launch point (``relativeToGround``), in the UAV's colour. The survey area and the
 base sit outside the folders, on the ground.
 """
+from __future__ import annotations
 
 import os
 import xml.etree.ElementTree as ET

@@ -3,6 +3,7 @@
 The same item sequence as the ``.plan`` (:func:`.qgc_plan.mission_items`), after the home item 0. Each
 line is ``INDEX CURRENT FRAME COMMAND P1 P2 P3 P4 LAT LON ALT AUTOCONTINUE`` separated by tabs.
 """
+from __future__ import annotations
 
 import os
 

@@ -11,6 +11,7 @@ The mission items (shared with the ``.waypoints`` writer, :mod:`.mavlink`) are, 
 Rows are written as single waypoints, never as a survey ``ComplexItem``, so QGroundControl does not
 regenerate its own grid over the planned rows. Altitudes are relative to the launch point (frame 3).
 """
+from __future__ import annotations
 
 import json
 import os

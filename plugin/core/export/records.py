@@ -5,6 +5,7 @@ base → rows → base) and builds these records; the writers never see a QGIS l
 are degrees (EPSG:4326), altitudes metres above the launch point, times minutes from mission start
 (t = 0 when the operators begin the first setup, eq. 7).
 """
+from __future__ import annotations
 
 import os
 import re

@@ -30,7 +30,7 @@ class ExportKmlAlgorithm(UavAlgorithm):
                       "Coordinates in WGS84 whatever the layers' CRS.")
     requirements = ()
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
+    def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
         self.add(QgsProcessingParameterFeatureSource("AREA", tr("Area outline"), [SOURCE_POLYGON], optional=True),
                  tr("Optional polygon layer drawn as the survey area's outline."))

@@ -2,7 +2,11 @@
 
 import os
 
-from qgis.core import QgsProcessingOutputNumber, QgsProcessingParameterEnum, QgsProcessingParameterFolderDestination
+from qgis.core import (
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFolderDestination,
+)
 
 from ...core.export import mission_file_name, write_mavlink_waypoints, write_qgc_plan
 from ...core.text import tr, tr_noop
@@ -23,7 +27,7 @@ class ExportMissionAlgorithm(UavAlgorithm):
                       "<layer>_uav<k>.plan / .waypoints.")
     requirements = ()
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
+    def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
         self.add(QgsProcessingParameterEnum("FORMAT", tr("File format"), [
             tr("QGroundControl plan (.plan)"), tr("MAVLink waypoints (.waypoints)"), tr("Both")], defaultValue=2),
