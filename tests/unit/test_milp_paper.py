@@ -9,6 +9,7 @@ from math import ceil, hypot
 
 import numpy as np
 import pytest
+from row_shapes import triangle
 from uavcoverage.plugin.core.fleet import Fleet
 from uavcoverage.plugin.core.graph import EuclideanTransit, node_points, travel_times
 from uavcoverage.plugin.core.milp import (
@@ -186,16 +187,6 @@ def test_row_constraint_makes_the_solution_a_coverage():
     assert mtsp.objective_s < covering.objective_s - 1.0
     assert not all(traversed(mtsp.tours, p) for p in range(1, 5))
     assert not check_as_plan(mtsp, SQUARE, SQUARE_BASE, fleet, times).ok
-
-
-def triangle(rows: int, width: float = 600.0, spacing: float = 100.0) -> tuple[Row, ...]:
-    height = rows * spacing
-    out = []
-    for i in range(rows):
-        y = spacing * (i + 0.5)
-        half = width / 2 * (1 - y / height)
-        out.append(Row(i + 1, (width / 2 - half, y), (width / 2 + half, y), i + 1))
-    return tuple(out)
 
 
 def between_rows_legs(tour):

@@ -8,6 +8,7 @@ from math import ceil, hypot
 
 import numpy as np
 import pytest
+from row_shapes import triangle
 from uavcoverage.plugin.core import solve as solve_module
 from uavcoverage.plugin.core.errors import (
     InfeasibleMission,
@@ -122,16 +123,6 @@ def test_field_test_with_two_uavs():
     assert (9 * 1600 / 15.0 + 24 * MINUTE) / 2 <= plan.mission_time_s <= one_split + 1e-6
     assert sorted(len(route.rows) for route in plan.routes) == [2, 7]       # as in the paper's flight
     assert [route.setup_delay_s for route in plan.routes] == [8 * MINUTE, 16 * MINUTE]
-
-
-def triangle(rows: int, width: float = 600.0, spacing: float = 100.0) -> tuple[Row, ...]:
-    height = rows * spacing
-    out = []
-    for i in range(rows):
-        y = spacing * (i + 0.5)
-        half = width / 2 * (1 - y / height)
-        out.append(Row(i + 1, (width / 2 - half, y), (width / 2 + half, y), i + 1))
-    return tuple(out)
 
 
 def alone(route, rows, base, fleet) -> float:
