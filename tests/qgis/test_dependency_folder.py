@@ -4,7 +4,6 @@ import os
 import sys
 
 from qgis.core import QgsApplication
-
 from uavcoverage.plugin.plugin import add_qpip_dependency_folder
 
 

@@ -93,7 +93,7 @@ def test_mission_files_follow_the_waypoints(utm_plan, tmp_path):
         assert plan["fileType"] == "Plan" and plan["mission"]["plannedHomePosition"][:2] == pytest.approx(
             [points[0][1], points[0][0]], abs=1e-7)
         items = plan["mission"]["items"]
-        assert [i["command"] for i in items][0] == 22 and items[-1]["command"] == 20
+        assert items[0]["command"] == 22 and items[-1]["command"] == 20
         navigation = [i for i in items if i["command"] == 16]
         assert len(navigation) == len(points) - 2
         for item, (lon, lat, alt, _) in zip(navigation, points[1:-1]):
