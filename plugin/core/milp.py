@@ -15,14 +15,18 @@ only if UAV k − 1 does. Together they make "UAV k is the k-th launched" true, 
 ``ceil(k/O)`` assumes. For identical UAVs they change no optimum; for a mixed fleet they make
 the order of the fleet table the launch order.
 
-Valid inequalities, which cut off no set of tours, give the LP relaxation a useful bound on
-V (without them a fractionally launched UAV pays a fraction of its setup delay, and even the
-8-row example of §3.2 is not proven optimal in minutes): UAV 1 launches (some UAV must, and
-the launch order makes it UAV 1); V ≥ B(m) for the number m of UAVs launched, written
-linearly with the launch indicators y_k = Σ_j X_1j^k as V ≥ Σ_m B(m)·(y_m − y_{m+1}) (see
+With ``valid_inequalities`` (the default of :func:`solve_paper_model`), inequalities that cut
+off no set of tours give the LP relaxation a useful bound on V (without them a fractionally
+launched UAV pays a fraction of its setup delay, and even the 8-row example of §3.2 is not
+proven optimal in minutes): UAV 1 launches (some UAV must, and the launch order makes it
+UAV 1); V ≥ B(m) for the number m of UAVs launched, written linearly with the launch
+indicators y_k = Σ_j X_1j^k as V ≥ Σ_m B(m)·(y_m − y_{m+1}) (see
 :func:`_launch_count_bounds`); and a UAV that is not launched neither flies (flight ≤ L_k·y_k)
-nor enters any node (Σ_i X_ij^k ≤ y_k).
+nor enters any node (Σ_i X_ij^k ≤ y_k). Without them the model is eqs. 5–16 as the paper
+writes them plus the two launch constraints above: the "paper" formulation of the planner
+and of the benchmark (issue 6 compares against the paper's own model).
 """
+from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -39,7 +43,7 @@ from .graph import (
     row_count,
     start_node,
 )
-from .solvers import INFEASIBLE, NO_SOLUTION, make_solver, solve
+from .solvers import INFEASIBLE, NO_SOLUTION, ProgressHook, make_solver, solve
 
 OBJECTIVES = ("minmax", "minmax+count", "minmax+mean")
 DEFAULT_RHO = 0.01
@@ -115,7 +119,7 @@ def _variable(problem: pulp.LpProblem, name: str, low: float | None, up: float |
 class _Model:
     """The PuLP problem of eqs. 5–16 for one instance, and its variables."""
 
-    def __init__(self, instance: RoutingInstance, objective: str, rho: float):
+    def __init__(self, instance: RoutingInstance, objective: str, rho: float, valid_inequalities: bool):
         times = np.asarray(instance.times, dtype=float)
         slots, nodes = instance.slot_count, instance.node_count
         rows = row_count(nodes)
@@ -176,16 +180,17 @@ class _Model:
                 # (14): flown end → start, it leaves the start for another start or the base
                 problem += backward == pulp.lpSum(
                     x[k, s, j] for k in range(slots) for j in [BASE_NODE, *starts] if j != s), f"eq14_{s}"
-        problem += leaves_base[0] == 1, "first_uav_launches"
-        count_bounds = _launch_count_bounds(instance)
-        problem += longest >= pulp.lpSum(
-            count_bounds[k] * (leaves_base[k] - (leaves_base[k + 1] if k + 1 < slots else 0))
-            for k in range(slots)), "bound_by_count"
-        for k in range(slots):
-            problem += flight[k] <= float(instance.batteries[k]) * leaves_base[k], f"flies_if_launched_{k}"
-            for j in range(1, nodes):
-                problem += pulp.lpSum(x[k, i, j] for i in range(nodes) if i != j) <= leaves_base[k], \
-                    f"visits_if_launched_{k}_{j}"
+        count_bounds = _launch_count_bounds(instance) if valid_inequalities else [0.0] * slots
+        if valid_inequalities:
+            problem += leaves_base[0] == 1, "first_uav_launches"
+            problem += longest >= pulp.lpSum(
+                count_bounds[k] * (leaves_base[k] - (leaves_base[k + 1] if k + 1 < slots else 0))
+                for k in range(slots)), "bound_by_count"
+            for k in range(slots):
+                problem += flight[k] <= float(instance.batteries[k]) * leaves_base[k], f"flies_if_launched_{k}"
+                for j in range(1, nodes):
+                    problem += pulp.lpSum(x[k, i, j] for i in range(nodes) if i != j) <= leaves_base[k], \
+                        f"visits_if_launched_{k}_{j}"
         problem += launched == pulp.lpSum(leaves_base), "eq15_count"
         problem += launched <= slots, "eq16_count_max"
         if instance.uav_count is not None:
@@ -310,7 +315,7 @@ def _launch_count_bounds(instance: RoutingInstance) -> list[float]:
     return bounds
 
 
-def _bound_on_mission_time(bound: float | None, objective: str, rho: float,
+def bound_on_mission_time(bound: float | None, objective: str, rho: float,
                            instance: RoutingInstance) -> float | None:
     """Turn a bound on the objective into one on V: ``V + ρ·m`` with m ≤ M (or the forced m),
     ``V + ρ·mean(T_k)`` with mean(T_k) ≤ V."""
@@ -326,8 +331,13 @@ def _bound_on_mission_time(bound: float | None, objective: str, rho: float,
 def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s: float, mip_gap: float,
                       is_canceled: Callable[[], bool], objective: str = "minmax",
                       rho: float = DEFAULT_RHO,
-                      initial_tours: tuple[tuple[int, ...], ...] | None = None) -> RoutingResult:
+                      initial_tours: tuple[tuple[int, ...], ...] | None = None,
+                      valid_inequalities: bool = True,
+                      on_progress: ProgressHook | None = None) -> RoutingResult:
     """Solve eqs. 5–16 for ``instance`` and return one tour per UAV slot.
+
+    ``valid_inequalities=False`` leaves out the strengthening of the module docstring (the
+    paper's own model); ``on_progress(best, bound)`` hears the solver's progress (HiGHS).
 
     ``objective``: "minmax" (eq. 5), "minmax+count" (V + ρ·m) or "minmax+mean"
     (V + ρ·mean(T_k), the mean over all M slots so it stays linear), the first strategy of
@@ -340,8 +350,8 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
-    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled)
-    model = _Model(instance, objective, rho)
+    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled, on_progress)
+    model = _Model(instance, objective, rho, valid_inequalities)
     start = initial_tours if initial_tours is not None else contiguous_tours(instance)
     if start is not None:
         model.set_start(start)
@@ -351,7 +361,7 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
         status = outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION
         return RoutingResult((), None, None, status, None)
     mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-    bound = _bound_on_mission_time(outcome.bound, objective, rho, instance)
+    bound = bound_on_mission_time(outcome.bound, objective, rho, instance)
     if bound is None:
         return RoutingResult(tours, mission, None, outcome.status, None)
     bound = min(bound, mission)

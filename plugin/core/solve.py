@@ -11,10 +11,18 @@ as good as the first round even when the time budget cuts a later round short:
 - each fixed route is re-solved alone with its own rows (a one-UAV model), so ties for the
   longest time or an unproven round cannot leave a route longer than it needs to be.
 
+Formulations (issue 6): "strong" (the default) solves every round with
+:func:`.strong_model.solve_strong_model`, which starts from the plan of :mod:`.heuristic`,
+adds the bound of :mod:`.bounds` and returns the heuristic plan, with its gap, whenever the
+MILP finds nothing better; "paper" solves eqs. 5–16 exactly as the paper writes them
+(:func:`.milp.solve_paper_model` without its valid inequalities). The progress bar moves as
+the best plan and the bound of a round close in on each other.
+
 The plan numbers launched UAVs 1 … m in launch order. When a balancing round leaves a UAV of
 the fleet table unused while a later one flies, the later one simply launches earlier
 (its setup delay is t_s·ceil(rank/O)), which only shortens the mission.
 """
+from __future__ import annotations
 
 import time
 from collections.abc import Sequence
@@ -43,10 +51,12 @@ from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Way
 from .progress import NullProgress, Progress
 from .rows import Point, Row
 from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, make_solver
+from .strong_model import solve_strong_model
 from .text import tr
 from .validate import validate_plan
 
 BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
+FORMULATIONS = ("strong", "paper")
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
               "weighted_count": "minmax+count", "weighted_mean": "minmax+mean"}
 _FIRST_ROUND_SHARE = 0.7
@@ -71,6 +81,9 @@ class SolveOptions:
     """Relative gap at which a solve may stop."""
     uav_count: int | None = None
     """Force the number of UAVs launched (eq. 15); None lets the planner choose."""
+    formulation: str = "strong"
+    """"strong" (heuristic start, bounds, the model of :mod:`.strong_model`) or "paper"
+    (eqs. 5–16 as the paper writes them)."""
 
 
 _NO_PROGRESS = NullProgress()
@@ -110,6 +123,7 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     _explain_infeasible(rows, fleet, times)
     _raise_if_canceled(progress)
     budget = _Budget(time.monotonic() + options.time_limit_s)
+    progress = _Monotone(progress)
     problem = _Problem(times, fleet, options, progress, budget)
     if options.balancing == "iterative":
         tours, status, first = problem.balance(len(rows))
@@ -133,6 +147,9 @@ def _check_request(rows: tuple[Row, ...], fleet: Fleet, options: SolveOptions) -
     if len({row.row_id for row in rows}) != len(rows):
         raise ValueError("row ids must be unique")
     make_solver(options.solver, options.time_limit_s, options.mip_gap, lambda: False)  # SOLVER, TIME_LIMIT…
+    if options.formulation not in FORMULATIONS:
+        raise PlanningError(tr('Unknown FORMULATION "{name}": choose strong or paper.').format(
+            name=options.formulation), "FORMULATION")
     if options.balancing not in BALANCING:
         raise PlanningError(tr('Unknown BALANCING "{name}": choose iterative, none, weighted_count or '
                                'weighted_mean.').format(name=options.balancing), "BALANCING")
@@ -222,13 +239,34 @@ class _Problem:
         if start is not None:
             local = {node: index for index, node in enumerate(nodes)}
             initial = tuple(tuple(local[node] for node in start.get(slot, ())) for slot in slots)
-        result = solve_paper_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
-                                   self.progress.is_canceled, objective or _OBJECTIVE[self.options.balancing],
-                                   initial_tours=initial)
+        objective = objective or _OBJECTIVE[self.options.balancing]
+        hook = self._progress_hook(len(positions) / ((self.times.shape[1] - 1) // 2))
+        if self.options.formulation == "strong":
+            result = solve_strong_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
+                                        self.progress.is_canceled, objective, initial_tours=initial,
+                                        on_progress=hook)
+        else:
+            result = solve_paper_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
+                                       self.progress.is_canceled, objective, initial_tours=initial,
+                                       valid_inequalities=False, on_progress=hook)
         full: list[tuple[int, ...]] = [()] * self.times.shape[0]
         for slot, tour in zip(slots, result.tours):
             full[slot] = tuple(nodes[i] for i in tour)
         return RoutingResult(tuple(full), result.objective_s, result.lower_bound_s, result.status, result.gap)
+
+    def _progress_hook(self, share: float):
+        """Report a round's progress: its share of the bar filled as bound / best plan → 1."""
+        start = self.progress.fraction
+        span = (0.95 - start) * min(max(share, 0.0), 1.0)
+
+        def hear(best: float, bound: float) -> None:
+            if not (np.isfinite(best) and np.isfinite(bound)) or best <= 0:
+                return
+            closed = min(max(bound / best, 0.0), 1.0)
+            self.progress.report(start + span * closed,
+                                 tr("Best plan {best:.2f} min, proven bound {bound:.2f} min").format(
+                                     best=best / 60.0, bound=max(bound, 0.0) / 60.0))
+        return hear
 
     def raise_if_unsolved(self, result: RoutingResult) -> None:
         """Explain a first round that found no plan: a proven infeasibility or the time limit."""
@@ -307,6 +345,21 @@ class _Problem:
         if better and self.land_time(slot, better) < self.land_time(slot, tour):
             return better
         return tour
+
+
+class _Monotone:
+    """Passes progress on, never letting the bar go back."""
+
+    def __init__(self, progress: Progress):
+        self.inner = progress
+        self.fraction = 0.0
+
+    def is_canceled(self) -> bool:
+        return self.inner.is_canceled()
+
+    def report(self, fraction: float, message: str = "") -> None:
+        self.fraction = max(self.fraction, fraction)
+        self.inner.report(self.fraction, message)
 
 
 def _build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,

@@ -6,16 +6,21 @@ Facts this module relies on (pulp 3.3.2, highspy 1.16):
   ``prob.sol_status == 2`` (integer-feasible, not proven); a proven optimum has
   ``sol_status == 1``. :func:`solve` maps this to our own status words.
 - HiGHS runs in this process and releases the GIL while it solves; its interrupt callbacks
-  (simplex, IPM, MIP) stop it once ``is_canceled()`` turns true.
+  (simplex, IPM, MIP) stop it once ``is_canceled()`` turns true, or a second after its time
+  limit (HiGHS 1.16 overran a 20 s limit by minutes on a 16-row, one-UAV paper model).
 - CBC runs as a child process that pulp starts and waits for, with no hook to stop it.
   Inside pulp's CBC wrapper the ``subprocess`` module is replaced, once, by a stand-in that
   hands the started process to the solve running in the same thread; a watcher thread then
   terminates it when ``is_canceled()`` turns true, and the solve never leaves a ``cbc`` behind.
 - Variables with a value (``setInitialValue``) are a MIP start: handed to highspy with
   ``setSolution`` (pulp's HiGHS ignores ``warmStart``), to CBC as its ``-mips`` file.
+- HiGHS's MIP callbacks carry the incumbent's objective and the dual bound; an optional
+  ``on_progress(best, bound)`` hears them while the solve runs (objective units; ``best`` is
+  inf before the first incumbent).
 - The first ``highspy.Highs()`` of a process prints a banner on C-level stdout, which breaks
   ``qgis_process --json``: :func:`silence_highs_banner` swallows it.
 """
+from __future__ import annotations
 
 import os
 import re
@@ -46,7 +51,12 @@ TIME_LIMIT = "time limit"
 INFEASIBLE = "infeasible"
 NO_SOLUTION = "no solution"
 
+ProgressHook = Callable[[float, float], None]
+"""``on_progress(best objective so far, proven bound)`` while a MIP solve runs."""
+
 _WATCH_INTERVAL_S = 0.1
+_OVERRUN_S = 1.0
+"""Seconds past its time limit after which a HiGHS solve is interrupted from its callbacks."""
 _TERMINATE_GRACE_S = 2.0
 
 _banner_lock = threading.Lock()
@@ -109,9 +119,11 @@ class _CancellableHighs(pulp.HiGHS):
 
     label = "HiGHS"
 
-    def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float):
+    def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float,
+                 on_progress: ProgressHook | None = None):
         super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap)
         self.is_canceled = is_canceled
+        self.on_progress = on_progress
 
     def buildSolverModel(self, lp):
         super().buildSolverModel(lp)
@@ -124,12 +136,25 @@ class _CancellableHighs(pulp.HiGHS):
     def callSolver(self, lp):
         model = lp.solverModel
 
-        def stop_if_canceled(event):
-            if self.is_canceled():
+        deadline = time.monotonic() + self.timeLimit + _OVERRUN_S
+
+        def stop_if_canceled(event):  # the deadline too: HiGHS has been seen to overrun its time limit
+            if self.is_canceled() or time.monotonic() > deadline:
                 event.interrupt()
 
         for hook in (model.cbSimplexInterrupt, model.cbIpmInterrupt, model.cbMipInterrupt):
             hook.subscribe(stop_if_canceled)
+        if self.on_progress is not None:
+            last = [None]
+
+            def tell(event):
+                figures = (event.data_out.mip_primal_bound, event.data_out.mip_dual_bound)
+                if figures != last[0]:
+                    last[0] = figures
+                    self.on_progress(*figures)
+
+            model.cbMipInterrupt.subscribe(tell)
+            model.cbMipImprovingSolution.subscribe(tell)
         model.run()
 
     def findSolutionValues(self, lp):
@@ -261,8 +286,12 @@ def _read_lower_bound(log_path: str) -> float | None:
     return bound if bound is not None and isfinite(bound) else None
 
 
-def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool]):
+def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool],
+                on_progress: ProgressHook | None = None):
     """A pulp solver for ``name`` ("highs" or "cbc"), silent, stopped by ``is_canceled()``.
+
+    ``on_progress`` hears the incumbent and the bound as they improve (HiGHS only: CBC runs
+    as a separate program and says nothing until it ends).
 
     ``time_limit_s`` is the solver's wall-clock limit, ``mip_gap`` the relative gap at which
     it may stop. Unknown or missing solvers raise :class:`PlanningError` naming SOLVER.
@@ -278,7 +307,7 @@ def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Cal
                 tr("The HiGHS solver is not installed: install the Python package highspy "
                    "(pip install highspy), or choose the cbc SOLVER."), "SOLVER")
         silence_highs_banner()
-        return _CancellableHighs(is_canceled, time_limit_s, mip_gap)
+        return _CancellableHighs(is_canceled, time_limit_s, mip_gap, on_progress)
     if key == "cbc":
         path = _cbc_path()
         if path is None:

@@ -15,6 +15,7 @@ from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_TABLE
 FLEET_COLUMNS = ("name", "speed_ms", "max_flight_min")
 BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
 SOLVERS = ("highs", "cbc")
+FORMULATIONS = ("strong", "paper")
 
 
 def add_fleet_parameters(alg) -> None:
@@ -45,6 +46,13 @@ def add_fleet_parameters(alg) -> None:
         tr("Weighted: mission time + ρ·(mean UAV time)")], defaultValue=0),
             tr("Iterative fixes the longest route, removes its UAV and rows and solves again for the rest, so no UAV "
                "flies useless detours (§3.2). The weighted objectives are the paper's first strategy."))
+    alg.add(QgsProcessingParameterEnum("FORMULATION", tr("MILP formulation"), [
+        tr("Strong: fast plan, proven bounds, rows as clusters (default)"),
+        tr("Paper: eqs. 5–16 exactly as published")], defaultValue=0),
+            tr("Strong starts from a fast constructive plan improved by local search, proves a lower bound "
+               "from the setup and work structure and solves a model where each row is one cluster with a "
+               "direction choice; it never returns a plan worse than its fast one. Paper solves the routing "
+               "model exactly as Avellar et al. write it, which proves only small missions."), advanced=True)
     alg.add(QgsProcessingParameterEnum("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], defaultValue=0),
             tr("HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP."), advanced=True)
     alg.add(QgsProcessingParameterNumber("TIME_LIMIT", tr("Solver time limit (s)"), NUMBER_DOUBLE, 60.0,

@@ -6,6 +6,8 @@ written until the plan exists and has passed the independent check, so a failure
 half-written output.
 """
 
+from typing import ClassVar
+
 from qgis.core import (
     QgsFeature,
     QgsProcessingException,
@@ -32,7 +34,8 @@ from ..compat import (
     WKB_POINT_Z,
 )
 from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
-from ..fleet_parameters import BALANCING, SOLVERS as SOLVER_NAMES, add_fleet_parameters, read_fleet
+from ..fleet_parameters import BALANCING, FORMULATIONS, add_fleet_parameters, read_fleet
+from ..fleet_parameters import SOLVERS as SOLVER_NAMES
 from ..qgis_io import to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
 
@@ -53,9 +56,10 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, waypoints with times from mission "
         "start, and the rows with the UAV that flies them.")
     requirements = GEOMETRY + SOLVERS
-    styles = {"OUTPUT_ROUTES": "routes", "OUTPUT_WAYPOINTS": "waypoints", "OUTPUT_ROWS": "planned_rows"}
+    styles: ClassVar[dict[str, str]] = {"OUTPUT_ROUTES": "routes", "OUTPUT_WAYPOINTS": "waypoints",
+                                        "OUTPUT_ROWS": "planned_rows"}
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API)
+    def initAlgorithm(self, config=None):
         add_row_parameters(self)
         self.add(QgsProcessingParameterPoint("BASE", tr("Launch point (base)")),
                  tr("Where the UAVs take off and land (graph node 1). Pick it on the map or type 'x,y [EPSG:code]'."))
@@ -93,6 +97,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
             solver=solver,
             time_limit_s=self.parameterAsDouble(parameters, "TIME_LIMIT", context),
             mip_gap=self.parameterAsDouble(parameters, "MIP_GAP", context) / 100.0,
+            formulation=FORMULATIONS[self.parameterAsEnum(parameters, "FORMULATION", context)],
         )
 
     def execute(self, parameters, context, feedback):
@@ -178,6 +183,10 @@ class PlanMissionAlgorithm(UavAlgorithm):
     def report_plan(feedback, plan) -> None:
         feedback.pushInfo(tr("Mission time {minutes:.2f} min with {count} UAV(s); solver status: {status}.").format(
             minutes=plan.mission_time_s / MINUTE, count=plan.uavs_used, status=plan.status))
+        if plan.lower_bound_s is not None and plan.gap is not None:
+            feedback.pushInfo(tr("Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above "
+                                 "the best possible mission time.").format(
+                bound=plan.lower_bound_s / MINUTE, gap=100.0 * plan.gap))
         for route in plan.routes:
             feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, "
                                  "lands {land:.1f} min, battery {battery:.0f} %.").format(

@@ -1,0 +1,634 @@
+"""A fast plan for the routing problem of §3.2: balanced blocks of rows, then local search.
+
+Pure Python and numpy, seconds at 100 rows × 10 UAVs. It is the warm start and the upper
+bound of the MILPs, and the plan returned when a MILP finds nothing within its time limit.
+
+A route is a sequence of rows (0-based positions in the instance's row order, which is the
+sweep order); the direction of each row is not stored but chosen optimally for the sequence
+by a two-state dynamic programme (forward = start → end, reversed = end → start). With
+``avoid_diagonals`` (eqs. 13–14) a row flown forward ends on the ``end`` side, so the next row
+is entered from its ``end``: consecutive rows alternate direction, and the programme only
+links passes that alternate. Route times follow eq. 6 (setup delay d_k plus Σ C_ij/V^k),
+batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`.
+
+1. Construction: every split of the row order into m contiguous blocks (one per launched
+   UAV, UAV k flying the k-th block with its own delay, speed and battery), for every
+   m ≤ M (or the forced m), by dynamic programming on "first j rows covered by UAVs 1 … k"
+   minimising the latest landing; a best-fit insertion when no block split fits the batteries.
+2. Local search on the true times, each accepted move lowering the larger of the two landing
+   times it changes (or, at equal larger one, their sum), so the sorted vector of landing
+   times falls lexicographically and the search ends: relocate a block of 1–3 rows to another
+   route (or to the next UAV, launching it), swap two rows between routes, exchange the tails
+   of two routes of identical UAVs, or-opt and 2-opt inside a route (direction flips come free
+   with every evaluation); then ruin and recreate (take 2–8 neighbouring rows out, reinsert
+   each where it costs least, descend again, threshold acceptance) while time allows.
+3. Batteries too tight for any block split and for best-fit insertion: the best split without
+   batteries is repaired by the same local search with a heavy price on every second of
+   flight over a battery, until every battery holds.
+"""
+from __future__ import annotations
+
+import random
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from .graph import BASE_NODE, end_node, row_count, start_node
+from .milp import RoutingInstance
+
+_INF = float("inf")
+_EPS = 1e-9
+_SEGMENT_LENGTHS = (1, 2, 3)
+_REPAIR_PENALTY = 1e6
+_STARTS = 3
+_STALE_ROUNDS = 3
+_THRESHOLD = 0.003
+"""Ruin and recreate goes on from plans whose latest landing is at most 0.3 % above the best."""
+"""Ruin-and-recreate rounds without gain, per row, before the search stops early."""
+"""Numbers of UAVs whose block split starts a local search (the best few by their DP value)."""
+
+
+def _never() -> bool:
+    return False
+
+
+class _Times:
+    """The instance's travel times regrouped by row pass, as nested lists (fast to index).
+
+    Pass (r, o): row r (0-based) flown forward (o = 0, start → end) or reversed (o = 1).
+    ``enter[k][r][o]`` base → first node of the pass, ``back[k][r][o]`` last node → base,
+    ``row[k][r][o]`` along the row, ``link[k][r][o][q][p]`` from pass (r, o) to pass (q, p).
+    Slots with equal times share one set of lists (``group[k]``).
+    """
+
+    def __init__(self, instance: RoutingInstance):
+        times = np.asarray(instance.times, dtype=float)
+        rows = row_count(instance.node_count)
+        starts = np.array([start_node(r) for r in range(1, rows + 1)])
+        ends = np.array([end_node(r) for r in range(1, rows + 1)])
+        first = np.stack([starts, ends], axis=1)          # (R, 2): entry node of each pass
+        last = np.stack([ends, starts], axis=1)           # (R, 2): exit node of each pass
+        self.rows = rows
+        self.group: list[int] = []
+        self.enter, self.back, self.row, self.link = [], [], [], []
+        seen: list[np.ndarray] = []
+        for k in range(times.shape[0]):
+            same = next((g for g, other in enumerate(seen) if np.array_equal(other, times[k])), None)
+            if same is not None:
+                self.group.append(same)
+                continue
+            own = times[k]
+            seen.append(own)
+            self.group.append(len(seen) - 1)
+            self.enter.append(own[BASE_NODE, first].tolist())
+            self.back.append(own[last, BASE_NODE].tolist())
+            self.row.append(own[first, last].tolist())
+            self.link.append(own[last[:, :, None, None], first[None, None, :, :]].tolist())
+        self.after = ((1,), (0,)) if instance.avoid_diagonals else ((0, 1), (0, 1))
+        """Directions the next row may take after a row flown in direction o."""
+        closeness = np.array(self.link[0]).min(axis=(1, 3))           # (R, R) least leg from row to row
+        np.fill_diagonal(closeness, np.inf)
+        self.nearest = np.argsort(closeness, axis=1)[:, :7].tolist()
+        """The 7 rows nearest each row (least leg between them, at the first UAV's times)."""
+
+
+State = tuple[float, float]
+"""Least time so far with the current row flown forward / reversed."""
+
+
+class _Routes:
+    """Route times and the partial sums that make a move's time cost O(1)."""
+
+    def __init__(self, instance: RoutingInstance, times: _Times):
+        self.times = times
+        self.delays = [float(d) for d in instance.setup_delays]
+        self.batteries = [float(b) for b in instance.batteries]
+        self.penalty = 0.0
+        """When > 0, batteries may be exceeded at this many seconds of landing time per second
+        over (the repair phase); 0: every battery is a hard limit."""
+
+    # --- dynamic programme over directions -------------------------------------------------
+    def prefix(self, k: int, seq: list[int]) -> list[State]:
+        """P[i][o]: base → rows seq[0..i], row i in direction o, its row time included."""
+        g = self.times.group[k]
+        enter, row, link, after = self.times.enter[g], self.times.row[g], self.times.link[g], self.times.after
+        out: list[State] = []
+        for i, r in enumerate(seq):
+            if i == 0:
+                out.append((enter[r][0] + row[r][0], enter[r][1] + row[r][1]))
+                continue
+            q, best = seq[i - 1], [_INF, _INF]
+            for o in (0, 1):
+                for p in after[o]:
+                    value = out[-1][o] + link[q][o][r][p]
+                    best[p] = min(best[p], value)
+            out.append((best[0] + row[r][0], best[1] + row[r][1]))
+        return out
+
+    def suffix(self, k: int, seq: list[int]) -> list[State]:
+        """S[i][o]: rows seq[i..] → base, row i in direction o, its row time included."""
+        g = self.times.group[k]
+        back, row, link, after = self.times.back[g], self.times.row[g], self.times.link[g], self.times.after
+        out: list[State] = [(0.0, 0.0)] * len(seq)
+        for i in range(len(seq) - 1, -1, -1):
+            r = seq[i]
+            if i == len(seq) - 1:
+                out[i] = (row[r][0] + back[r][0], row[r][1] + back[r][1])
+                continue
+            q, nxt = seq[i + 1], out[i + 1]
+            out[i] = tuple(row[r][o] + min(link[r][o][q][p] + nxt[p] for p in after[o]) for o in (0, 1))
+        return out
+
+    def segment(self, k: int, seq: list[int]) -> tuple[tuple[float, float], tuple[float, float]]:
+        """M[a][b]: fly ``seq`` with its first row in direction a and its last in direction b."""
+        g = self.times.group[k]
+        row, link, after = self.times.row[g], self.times.link[g], self.times.after
+        matrix = []
+        for a in (0, 1):
+            state = [_INF, _INF]
+            state[a] = row[seq[0]][a]
+            for q, r in zip(seq, seq[1:]):
+                nxt = [_INF, _INF]
+                for o in (0, 1):
+                    for p in after[o]:
+                        value = state[o] + link[q][o][r][p] + row[r][p]
+                        nxt[p] = min(nxt[p], value)
+                state = nxt
+            matrix.append((state[0], state[1]))
+        return matrix[0], matrix[1]
+
+    def join(self, k: int, left, middle, right) -> float:
+        """Flight time of ``left`` + ``middle`` + ``right``.
+
+        ``left`` is (last row, prefix state) or None (start at the base); ``right`` is (first
+        row, suffix state) or None (end at the base); ``middle`` is (first row, last row,
+        segment matrix) or None. An empty route flies 0.
+        """
+        g = self.times.group[k]
+        enter, back, link, after = self.times.enter[g], self.times.back[g], self.times.link[g], self.times.after
+        if middle is None:
+            if left is None and right is None:
+                return 0.0
+            if left is None:
+                q, state = right
+                return min(enter[q][0] + state[0], enter[q][1] + state[1])
+            r, state = left
+            if right is None:
+                return min(state[0] + back[r][0], state[1] + back[r][1])
+            q, nxt = right
+            return min(state[o] + link[r][o][q][p] + nxt[p] for o in (0, 1) for p in after[o])
+        first, last, matrix = middle
+        if left is None:
+            into = (enter[first][0], enter[first][1])
+        else:
+            r, state = left
+            into = tuple(min(state[o] + link[r][o][first][p] for o in (0, 1) if p in after[o]) for p in (0, 1))
+        if right is None:
+            out = (back[last][0], back[last][1])
+        else:
+            q, nxt = right
+            out = tuple(min(link[last][o][q][p] + nxt[p] for p in after[o]) for o in (0, 1))
+        return min(into[a] + matrix[a][b] + out[b] for a in (0, 1) for b in (0, 1))
+
+    def flight(self, k: int, seq: list[int]) -> float:
+        return self.join(k, None, None, (seq[0], self.suffix(k, seq)[0])) if seq else 0.0
+
+    def land(self, k: int, flight: float, seq: list[int]) -> float:
+        """T_k of eq. 6 (plus the repair penalty); 0 for a UAV that stays home."""
+        if not seq:
+            return 0.0
+        return self.delays[k] + flight + self.penalty * max(0.0, flight - self.batteries[k])
+
+    def fits(self, k: int, flight: float) -> bool:
+        return self.penalty > 0 or self.within_battery(k, flight)
+
+    def within_battery(self, k: int, flight: float) -> bool:
+        return flight <= self.batteries[k] * (1 + _EPS)
+
+    def tour(self, k: int, seq: list[int]) -> tuple[int, ...]:
+        """The node tour of ``seq`` for slot k with its best directions (milp numbering)."""
+        if not seq:
+            return ()
+        prefix = self.prefix(k, seq)
+        g = self.times.group[k]
+        back, link, after = self.times.back[g], self.times.link[g], self.times.after
+        o = min((0, 1), key=lambda d: prefix[-1][d] + back[seq[-1]][d])
+        directions = [o]
+        for i in range(len(seq) - 1, 0, -1):
+            r, q = seq[i], seq[i - 1]
+            o = min((d for d in (0, 1) if directions[-1] in after[d]),
+                    key=lambda d: prefix[i - 1][d] + link[q][d][r][directions[-1]])
+            directions.append(o)
+        directions.reverse()
+        nodes = [BASE_NODE]
+        for r, o in zip(seq, directions):
+            s, e = start_node(r + 1), end_node(r + 1)
+            nodes.extend((s, e) if o == 0 else (e, s))
+        return (*nodes, BASE_NODE)
+
+
+@dataclass
+class _Route:
+    seq: list[int]
+    prefix: list[State]
+    suffix: list[State]
+    flight: float
+    land: float
+
+
+class _Search:
+    """Local search over the routes of slots 0 … M − 1 (see the module docstring)."""
+
+    def __init__(self, routes: _Routes, slots: int, forced: int | None, deadline: float,
+                 is_canceled: Callable[[], bool]):
+        self.r = routes
+        self.slots = slots
+        self.forced = forced
+        self.deadline = deadline
+        self.is_canceled = is_canceled
+        self.plan: list[_Route] = []
+
+    def load(self, seqs: list[list[int]]) -> None:
+        self.plan = [self.make(k, seq) for k, seq in enumerate(seqs)]
+
+    def make(self, k: int, seq: list[int]) -> _Route:
+        prefix, suffix = self.r.prefix(k, seq), self.r.suffix(k, seq)
+        flight = self.r.join(k, None, None, (seq[0], suffix[0])) if seq else 0.0
+        return _Route(seq, prefix, suffix, flight, self.r.land(k, flight, seq))
+
+    def out_of_time(self) -> bool:
+        return self.is_canceled() or time.monotonic() > self.deadline
+
+    def key(self) -> tuple[float, float]:
+        lands = [route.land for route in self.plan]
+        return max(lands), sum(lands)
+
+    def launched(self) -> int:
+        return sum(1 for route in self.plan if route.seq)
+
+    # --- moves -------------------------------------------------------------------------------
+    @staticmethod
+    def _better(new: tuple[float, float], old: tuple[float, float]) -> bool:
+        if new[0] < old[0] - _EPS * max(1.0, old[0]):
+            return True
+        return new[0] <= old[0] + _EPS * max(1.0, old[0]) and new[1] < old[1] - 1e-7 * max(1.0, old[1])
+
+    def _pair(self, a: int, fa: float, sa: list[int], b: int, fb: float, sb: list[int]):
+        """(max, sum) of the two landing times after a move, None if a battery breaks."""
+        if not (self.r.fits(a, fa) and self.r.fits(b, fb)):
+            return None
+        la, lb = self.r.land(a, fa, sa), self.r.land(b, fb, sb)
+        return max(la, lb), la + lb
+
+    @staticmethod
+    def _left(route: _Route, i: int):
+        return (route.seq[i - 1], route.prefix[i - 1]) if i > 0 else None
+
+    @staticmethod
+    def _right(route: _Route, i: int):
+        return (route.seq[i], route.suffix[i]) if i < len(route.seq) else None
+
+    def _targets(self, a: int) -> list[int]:
+        """Slots a move from route a may go to: the other launched ones and the next one."""
+        launched = [k for k, route in enumerate(self.plan) if route.seq and k != a]
+        count = self.launched()
+        if self.forced is None and count < self.slots:
+            launched.append(count)
+        return launched
+
+    def relocations(self, a: int):
+        """Move a block of 1–3 consecutive rows of route a, in either order, into another route."""
+        ra = self.plan[a]
+        n = len(ra.seq)
+        for length in _SEGMENT_LENGTHS:
+            for i in range(n - length + 1):
+                block = ra.seq[i:i + length]
+                rest = ra.seq[:i] + ra.seq[i + length:]
+                if not rest and self.forced is not None:
+                    continue
+                fa = self.r.join(a, self._left(ra, i), None, self._right(ra, i + length))
+                for b in self._targets(a):
+                    rb = self.plan[b]
+                    for piece in ((block, block[::-1]) if length > 1 else (block,)):
+                        middle = (piece[0], piece[-1], self.r.segment(b, piece))
+                        for g in range(len(rb.seq) + 1):
+                            fb = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
+                            yield (a, fa, rest, b, fb, rb.seq[:g] + piece + rb.seq[g:])
+
+    def swaps(self, a: int):
+        """Exchange one row of route a with one row of another launched route."""
+        ra = self.plan[a]
+        for b, rb in enumerate(self.plan):
+            if b == a or not rb.seq:
+                continue
+            for i, x in enumerate(ra.seq):
+                for j, y in enumerate(rb.seq):
+                    fa = self.r.join(a, self._left(ra, i), (y, y, self.r.segment(a, [y])), self._right(ra, i + 1))
+                    fb = self.r.join(b, self._left(rb, j), (x, x, self.r.segment(b, [x])), self._right(rb, j + 1))
+                    yield (a, fa, ra.seq[:i] + [y] + ra.seq[i + 1:], b, fb, rb.seq[:j] + [x] + rb.seq[j + 1:])
+
+    def tail_exchanges(self, a: int):
+        """Route a keeps its first i rows and takes route b's rows from j on, and vice versa
+        (only between UAVs with identical travel times, whose partial sums are exchangeable)."""
+        ra, group = self.plan[a], self.r.times.group
+        for b, rb in enumerate(self.plan):
+            if b == a or not rb.seq or group[a] != group[b]:
+                continue
+            for i in range(len(ra.seq) + 1):
+                for j in range(len(rb.seq) + 1):
+                    sa, sb = ra.seq[:i] + rb.seq[j:], rb.seq[:j] + ra.seq[i:]
+                    if (not sa or not sb) and self.forced is not None:
+                        continue
+                    fa = self.r.join(a, self._left(ra, i), None, self._right(rb, j))
+                    fb = self.r.join(b, self._left(rb, j), None, self._right(ra, i))
+                    yield (a, fa, sa, b, fb, sb)
+
+    def between_routes(self) -> bool:
+        """Apply the best move out of the latest-landing route that improves; True if one did."""
+        order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)
+        for a in order:
+            best, best_key = None, None
+            for generator in (self.relocations, self.swaps, self.tail_exchanges):
+                for move in generator(a):
+                    a_, fa, sa, b, fb, sb = move
+                    key = self._pair(a_, fa, sa, b, fb, sb)
+                    if key is None:
+                        continue
+                    old = (max(self.plan[a_].land, self.plan[b].land), self.plan[a_].land + self.plan[b].land)
+                    if self._better(key, old) and (best_key is None or self._better(key, best_key)):
+                        best, best_key = move, key
+                if self.out_of_time():
+                    break
+            if best is not None and self._apply(best):
+                return True
+            if self.out_of_time():
+                return False
+        return False
+
+    def _apply(self, move) -> bool:
+        a, _, sa, b, _, sb = move
+        seqs = [route.seq for route in self.plan]
+        seqs[a], seqs[b] = sa, sb
+        if not sa or not sb:  # a UAV stays home: the later ones launch earlier (compact the slots)
+            flown = [seq for seq in seqs if seq]
+            seqs = flown + [[] for _ in range(self.slots - len(flown))]
+            old = self.key()
+            trial = [self.make(k, seq) for k, seq in enumerate(seqs)]
+            if not all(self.r.fits(k, route.flight) for k, route in enumerate(trial)):
+                return False
+            lands = [route.land for route in trial]
+            if not self._better((max(lands), sum(lands)), old):
+                return False
+            self.plan = trial
+            return True
+        self.plan[a], self.plan[b] = self.make(a, sa), self.make(b, sb)
+        return True
+
+    def within_routes(self) -> bool:
+        """Or-opt (move a block of 1–3 rows elsewhere in its route) and 2-opt (reverse a stretch)."""
+        improved = False
+        for k, route in enumerate(self.plan):
+            while route.seq and not self.out_of_time():
+                better = self._or_opt(k, route) or self._two_opt(k, route)
+                if better is None:
+                    break
+                route = self.plan[k] = self.make(k, better)
+                improved = True
+        return improved
+
+    def _or_opt(self, k: int, route: _Route) -> list[int] | None:
+        seq, n = route.seq, len(route.seq)
+        for length in _SEGMENT_LENGTHS:
+            for i in range(n - length + 1):
+                block, rest = seq[i:i + length], seq[:i] + seq[i + length:]
+                if not rest:
+                    continue
+                prefix, suffix = self.r.prefix(k, rest), self.r.suffix(k, rest)
+                for piece in ((block, block[::-1]) if length > 1 else (block,)):
+                    middle = (piece[0], piece[-1], self.r.segment(k, piece))
+                    for g in range(len(rest) + 1):
+                        left = (rest[g - 1], prefix[g - 1]) if g > 0 else None
+                        right = (rest[g], suffix[g]) if g < len(rest) else None
+                        if self.r.join(k, left, middle, right) < route.flight - _EPS * max(1.0, route.flight):
+                            return rest[:g] + piece + rest[g:]
+        return None
+
+    def _two_opt(self, k: int, route: _Route) -> list[int] | None:
+        seq, n = route.seq, len(route.seq)
+        for i in range(n - 1):
+            for j in range(i + 1, n):
+                piece = seq[i:j + 1][::-1]
+                middle = (piece[0], piece[-1], self.r.segment(k, piece))
+                if self.r.join(k, self._left(route, i), middle, self._right(route, j + 1)) \
+                        < route.flight - _EPS * max(1.0, route.flight):
+                    return seq[:i] + piece + seq[j + 1:]
+        return None
+
+    def descend(self) -> None:
+        while not self.out_of_time():
+            inside = self.within_routes()
+            if not self.between_routes() and not inside:
+                return
+
+    def feasible(self) -> bool:
+        return all(self.r.within_battery(k, route.flight) for k, route in enumerate(self.plan))
+
+    def run(self, rng: random.Random, until_feasible: bool = False, target: float = 0.0) -> None:
+        """Descend, then ruin and recreate: take a stretch of 2–6 rows of the sweep out of their
+        routes, put each back where it raises its route least, descend again; go on from the
+        result if its latest landing is within :data:`_THRESHOLD` of the best one (a threshold
+        acceptance that lets the search leave a local optimum), and keep the best plan seen.
+        Stops at the deadline, after :data:`_STALE_ROUNDS` rounds per row without a new best,
+        when the latest landing reaches ``target`` (a proven bound), or, with
+        ``until_feasible``, once every battery holds."""
+        self.descend()
+        rows = self.r.times.rows
+        best, best_key = [route.seq for route in self.plan], self.key()
+        stale = 0
+        while not self.out_of_time() and rows > 1 and stale < _STALE_ROUNDS * rows:
+            if (until_feasible and self.feasible()) or best_key[0] <= target * (1 + _EPS):
+                break
+            stale += 1
+            saved = [route.seq for route in self.plan]
+            taken = self._ruined(rng)
+            seqs = [[r for r in seq if r not in taken] for seq in saved]
+            if self.forced is not None and sum(1 for seq in seqs if seq) < self.forced:
+                continue
+            flown = [seq for seq in seqs if seq]
+            self.load(flown + [[] for _ in range(self.slots - len(flown))])
+            order = sorted(taken)
+            rng.shuffle(order)
+            if not all(self._reinsert(r) for r in order):
+                self.load(saved)
+                continue
+            self.descend()
+            key = self.key()
+            if self._better(key, best_key):
+                best, best_key, stale = [route.seq for route in self.plan], key, 0
+            elif key[0] > best_key[0] * (1 + _THRESHOLD):
+                self.load(saved)
+        self.load(best)
+
+    def _ruined(self, rng: random.Random) -> set[int]:
+        """2–8 rows to take out: a stretch of the sweep order, or a row and its nearest rows."""
+        rows, size = self.r.times.rows, rng.randint(2, 8)
+        seed = rng.randrange(rows)
+        if rng.random() < 0.5:
+            return set(range(seed, min(rows, seed + size)))
+        return {seed, *self.r.times.nearest[seed][:size - 1]}
+
+    def _reinsert(self, row: int) -> bool:
+        """Put ``row`` where the resulting landing time is least (a new UAV if allowed)."""
+        best = None
+        for b in self._targets(-1):
+            rb = self.plan[b]
+            middle = (row, row, self.r.segment(b, [row]))
+            for g in range(len(rb.seq) + 1):
+                flight = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
+                seq = rb.seq[:g] + [row] + rb.seq[g:]
+                if self.r.fits(b, flight):
+                    land = self.r.land(b, flight, seq)
+                    if best is None or land < best[0]:
+                        best = (land, b, seq)
+        if best is None:
+            return False
+        self.plan[best[1]] = self.make(best[1], best[2])
+        return True
+
+
+def _block_splits(routes: _Routes, slots: int, batteries: bool = True) -> tuple[np.ndarray, dict]:
+    """best[k, j]: least latest landing when UAVs 1 … k fly rows 0 … j − 1 in k contiguous
+    non-empty blocks; ``cut[k, j]`` the first row of UAV k's block."""
+    rows = routes.times.rows
+    best = np.full((slots + 1, rows + 1), np.inf)
+    best[0, 0] = 0.0
+    cut: dict[tuple[int, int], int] = {}
+    flights: dict[int, np.ndarray] = {}
+    for k in range(1, slots + 1):
+        g = routes.times.group[k - 1]
+        if g not in flights:
+            flights[g] = _block_flights(routes, k - 1)
+        flight = flights[g]                                 # flight[i, j]: rows i … j, one UAV
+        land = routes.delays[k - 1] + flight
+        if batteries:
+            land[flight > routes.batteries[k - 1] * (1 + _EPS)] = np.inf
+        for j in range(1, rows + 1):
+            candidates = np.maximum(best[k - 1, :j], land[:j, j - 1])
+            i = int(np.argmin(candidates))
+            if np.isfinite(candidates[i]):
+                best[k, j], cut[k, j] = candidates[i], i
+    return best, cut
+
+
+def _block_flights(routes: _Routes, k: int) -> np.ndarray:
+    """(R, R) flight time of rows i … j (i ≤ j) in order for slot k, best directions; inf below."""
+    t = routes.times
+    g = t.group[k]
+    rows = t.rows
+    enter, back = np.array(t.enter[g]), np.array(t.back[g])
+    row, link = np.array(t.row[g]), np.array(t.link[g])
+    out = np.full((rows, rows), np.inf)
+    state = np.full((rows, 2), np.inf)                     # state[i, o]: rows i … j − 1, last one in o
+    for j in range(rows):
+        fresh = enter[j] + row[j]
+        step = np.full((rows, 2), np.inf)
+        if j > 0:
+            for o in (0, 1):
+                for p in t.after[o]:
+                    step[:, p] = np.minimum(step[:, p], state[:, o] + link[j - 1, o, j, p] + row[j, p])
+        step[j] = fresh
+        state = step
+        out[:, j] = np.min(state + back[j][None, :], axis=1)
+    return out
+
+
+def _blocks(cut: dict, m: int, rows: int) -> list[list[int]]:
+    seqs: list[list[int]] = [[] for _ in range(m)]
+    last = rows
+    for k in range(m, 0, -1):
+        first = cut[k, last]
+        seqs[k - 1] = list(range(first, last))
+        last = first
+    return seqs
+
+
+def _best_fit(routes: _Routes, slots: int, forced: int | None) -> list[list[int]] | None:
+    """Insert rows, longest first, where they raise the latest landing least within the batteries."""
+    rows = routes.times.rows
+    seqs: list[list[int]] = [[] for _ in range(slots)]
+    lengths = [min(routes.times.row[routes.times.group[0]][r]) for r in range(rows)]
+    for r in sorted(range(rows), key=lambda q: -lengths[q]):
+        best = None
+        launched = sum(1 for seq in seqs if seq)
+        limit = forced if forced is not None else slots
+        for k in range(min(launched + 1, limit)):
+            for g in range(len(seqs[k]) + 1):
+                trial = seqs[k][:g] + [r] + seqs[k][g:]
+                flight = routes.flight(k, trial)
+                if routes.fits(k, flight):
+                    land = routes.land(k, flight, trial)
+                    if best is None or land < best[0]:
+                        best = (land, k, trial)
+        if best is None:
+            return None
+        seqs[best[1]] = best[2]
+    if forced is not None and sum(1 for seq in seqs if seq) != forced:
+        return None
+    return seqs
+
+
+def _repaired(routes: _Routes, slots: int, forced: int | None, deadline: float,
+              is_canceled: Callable[[], bool], rng: random.Random) -> list[list[int]] | None:
+    """When no block split fits the batteries: the best split without batteries, then local
+    search with every second over a battery costing :data:`_REPAIR_PENALTY` s of landing
+    time, until all fit; None if they still do not."""
+    best, cut = _block_splits(routes, slots, batteries=False)
+    rows = routes.times.rows
+    m = forced if forced is not None else min(slots, rows)
+    if not np.isfinite(best[m, rows]):
+        return None
+    search = _Search(routes, slots, forced, deadline, is_canceled)
+    search.load(_blocks(cut, m, rows) + [[] for _ in range(slots - m)])
+    routes.penalty = _REPAIR_PENALTY
+    try:
+        search.run(rng, until_feasible=True)
+    finally:
+        routes.penalty = 0.0
+    return [route.seq for route in search.plan] if search.feasible() else None
+
+
+def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
+                    is_canceled: Callable[[], bool] = _never,
+                    target_s: float = 0.0) -> tuple[tuple[int, ...], ...] | None:
+    """A feasible plan for ``instance`` (one tour per slot, :mod:`.milp` numbering, () when a
+    UAV stays home), or None when no block split, best-fit insertion or battery repair fits
+    the batteries. ``time_budget_s`` bounds the local search (the construction always runs);
+    it also stops once the mission time reaches ``target_s`` (pass a proven lower bound).
+    Deterministic for a given instance and budget (seeded ruin and recreate)."""
+    deadline = time.monotonic() + time_budget_s
+    rng = random.Random(0)
+    times = _Times(instance)
+    routes = _Routes(instance, times)
+    slots, forced = instance.slot_count, instance.uav_count
+    best, cut = _block_splits(routes, slots)
+    counts = [forced] if forced is not None else list(range(1, min(slots, times.rows) + 1))
+    counts = sorted((m for m in counts if np.isfinite(best[m, times.rows])), key=lambda m: best[m, times.rows])
+    starts = [_blocks(cut, m, times.rows) + [[] for _ in range(slots - m)] for m in counts[:_STARTS]]
+    if not starts:
+        fallback = _best_fit(routes, slots, forced)
+        if fallback is None:
+            fallback = _repaired(routes, slots, forced, time.monotonic() + time_budget_s / 2, is_canceled, rng)
+        starts = [fallback] if fallback is not None else []
+    if not starts:
+        return None
+    found = None
+    for index, seqs in enumerate(starts):
+        share = (deadline - time.monotonic()) / (len(starts) - index)
+        search = _Search(routes, slots, forced, time.monotonic() + max(share, 0.0), is_canceled)
+        search.load(seqs)
+        search.run(rng, target=target_s)
+        if found is None or _Search._better(search.key(), found.key()):
+            found = search
+    return tuple(routes.tour(k, route.seq) for k, route in enumerate(found.plan))

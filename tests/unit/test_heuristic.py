@@ -1,0 +1,140 @@
+"""The constructive plan + local search (plugin/core/heuristic.py): valid plans, the paper's numbers.
+
+Every plan is turned into a MissionPlan by the hand-built helper of test_milp_paper and checked by
+the independent validator; expected mission times come from the paper or are worked out here.
+"""
+
+from itertools import pairwise
+
+import numpy as np
+import pytest
+from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
+from uavcoverage.plugin.core.fleet import Fleet, Uav
+from uavcoverage.plugin.core.graph import EuclideanTransit, node_points, travel_times
+from uavcoverage.plugin.core.heuristic import heuristic_tours
+from uavcoverage.plugin.core.milp import RoutingInstance, RoutingResult, contiguous_tours
+from uavcoverage.plugin.core.rows import Row
+
+MINUTE = 60.0
+
+
+def as_result(instance, tours) -> RoutingResult:
+    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+    return RoutingResult(tours, mission, None, "time limit", None)
+
+
+def rows_flown(tour) -> int:
+    return (len(tour) - 2) // 2 if tour else 0
+
+
+def geometric(rows, base, fleet, avoid_diagonals=True, uav_count=None):
+    times = travel_times(node_points(base, rows), fleet, EuclideanTransit())
+    delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)])
+    batteries = np.array([uav.max_flight_s for uav in fleet.uavs])
+    return times, RoutingInstance(times, delays, batteries, avoid_diagonals, uav_count)
+
+
+def rectangle(count, length=1600.0, spacing=100.0):
+    return tuple(Row(i + 1, (0.0, spacing * (i + 0.5)), (length, spacing * (i + 0.5)), i + 1) for i in range(count))
+
+
+def ragged(count, seed):
+    """Rows of a random convex-ish area: both ends jittered, so lengths and sides differ."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for i in range(count):
+        left, right = rng.uniform(0, 300), rng.uniform(900, 1600)
+        rows.append(Row(i + 1, (left, 80.0 * (i + 0.5)), (right, 80.0 * (i + 0.5)), i + 1))
+    return tuple(rows)
+
+
+def legs_between_rows(tour):
+    inner = tour[1:-1]
+    return list(zip(inner[1:-1:2], inner[2::2]))
+
+
+def test_the_setup_time_example_of_the_paper():
+    # §3.2: 8 rows of 2.5 min, t_s = 10 min, O = 1: two UAVs, 6 + 2 rows, 25 min; forced to 3: 32.5 min
+    fleet, instance = example()
+    tours = heuristic_tours(instance)
+    assert [rows_flown(tour) for tour in tours] == [6, 2, 0]
+    report = check_as_plan(as_result(instance, tours), EXAMPLE_ROWS, EXAMPLE_BASE, fleet, example_times(3))
+    assert report.ok, report.problems
+    assert report.mission_time_s == pytest.approx(25 * MINUTE)
+    fleet, forced = example(uav_count=3)
+    tours = heuristic_tours(forced)
+    assert all(tours)
+    assert max(forced.land_time(k, tour) for k, tour in enumerate(tours)) == pytest.approx(32.5 * MINUTE)
+
+
+CASES = {
+    "field, 2 UAVs, 1 operator": (rectangle(9), (-200.0, 450.0), Fleet.uniform(2, 15.0, 1800.0, 1, 480.0)),
+    "20 rows, 4 UAVs, 2 operators": (rectangle(20, 1200.0), (-150.0, 0.0), Fleet.uniform(4, 15.0, 1800.0, 2, 120.0)),
+    "ragged, base inside": (ragged(14, 3), (700.0, 500.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0)),
+    "mixed fleet": (ragged(10, 5), (-100.0, -100.0),
+                    Fleet((Uav("fast", 20.0, 900.0), Uav("slow", 10.0, 1500.0), Uav("fast", 20.0, 900.0)), 1, 90.0)),
+    "tight batteries": (rectangle(12, 1500.0), (-100.0, 600.0), Fleet.uniform(6, 15.0, 330.0, 3, 30.0)),
+}
+
+
+@pytest.mark.parametrize("avoid_diagonals", [True, False])
+@pytest.mark.parametrize("case", list(CASES), ids=list(CASES))
+def test_plans_validate_and_beat_the_plain_block_split(case, avoid_diagonals):
+    rows, base, fleet = CASES[case]
+    times, instance = geometric(rows, base, fleet, avoid_diagonals)
+    tours = heuristic_tours(instance, time_budget_s=0.3)
+    result = as_result(instance, tours)
+    report = check_as_plan(result, rows, base, fleet, times)           # every row once, batteries, times
+    assert report.ok, report.problems
+    assert max(report.flight_times_s) <= max(uav.max_flight_s for uav in fleet.uavs) * (1 + 1e-9)
+    if avoid_diagonals:                                                 # eqs. 13–14: same-side legs only
+        assert all(a % 2 == b % 2 for tour in tours for a, b in legs_between_rows(tour))
+    blocks = contiguous_tours(instance)                                 # the colleague's back-and-forth split
+    if blocks is not None and avoid_diagonals:
+        assert report.mission_time_s <= as_result(instance, blocks).objective_s + 1e-6
+
+
+def row_times(seconds, uavs=2):
+    """(M, N, N) travel times: rows of the given durations, every other leg free (§3.2's assumption)."""
+    times = np.zeros((uavs, 2 * len(seconds) + 1, 2 * len(seconds) + 1))
+    for r, value in enumerate(seconds, start=1):
+        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = value
+    return times
+
+
+def test_local_search_pairs_rows_that_blocks_cannot():
+    # rows of 300, 300, 100, 100 s, two UAVs, no setup: the best block split is {300} + {300, 100, 100}
+    # = 500 s; moving rows between routes gives {300, 100} twice = 400 s, the optimum (total 800 / 2)
+    instance = RoutingInstance(row_times((300.0, 300.0, 100.0, 100.0)), np.zeros(2), np.full(2, 3600.0))
+    assert as_result(instance, contiguous_tours(instance)).objective_s == pytest.approx(500.0)
+    tours = heuristic_tours(instance)
+    assert as_result(instance, tours).objective_s == pytest.approx(400.0)
+
+
+def test_rows_that_pack_only_out_of_order_get_a_plan():
+    # rows of 500, 500, 400, 400 s, two 900 s batteries: no block split fits, {500, 400} twice does
+    instance = RoutingInstance(row_times((500.0, 500.0, 400.0, 400.0)), np.zeros(2), np.full(2, 900.0))
+    assert contiguous_tours(instance) is None
+    tours = heuristic_tours(instance)
+    assert max(instance.land_time(k, tour) for k, tour in enumerate(tours)) == pytest.approx(900.0)
+    assert sorted(rows_flown(tour) for tour in tours) == [2, 2]
+
+
+def test_no_plan_when_the_rows_cannot_be_packed():
+    instance = RoutingInstance(row_times((500.0, 500.0, 500.0)), np.zeros(2), np.full(2, 900.0))
+    assert heuristic_tours(instance) is None
+
+
+def test_a_forced_uav_count_is_kept():
+    rows, base, fleet = CASES["20 rows, 4 UAVs, 2 operators"]
+    _, instance = geometric(rows, base, fleet, uav_count=3)
+    tours = heuristic_tours(instance, time_budget_s=0.5)
+    assert [bool(tour) for tour in tours] == [True, True, True, False]
+
+
+def test_a_zero_budget_still_returns_the_construction():
+    rows, base, fleet = CASES["field, 2 UAVs, 1 operator"]
+    times, instance = geometric(rows, base, fleet)
+    tours = heuristic_tours(instance, time_budget_s=0.0)
+    assert check_as_plan(as_result(instance, tours), rows, base, fleet, times).ok
+    assert all(a != b for tour in tours for a, b in pairwise(tour))

@@ -1,0 +1,196 @@
+"""The strong MILP (plugin/core/strong_model.py) and the FORMULATION option of plan_mission.
+
+Optima are checked against brute force (test_bounds) and against the paper's own model (eqs. 5–16
+without added inequalities) wherever that one proves optimality; every plan is validated.
+"""
+
+from math import inf
+
+import numpy as np
+import pytest
+from test_bounds import SMALL, brute_force_optimum
+from test_heuristic import as_result, geometric, ragged, rectangle
+from test_milp_paper import check_as_plan
+from uavcoverage.plugin.core import solve as solve_module
+from uavcoverage.plugin.core import strong_model
+from uavcoverage.plugin.core.bounds import mission_lower_bound
+from uavcoverage.plugin.core.errors import PlanningError
+from uavcoverage.plugin.core.fleet import Fleet
+from uavcoverage.plugin.core.heuristic import heuristic_tours
+from uavcoverage.plugin.core.milp import solve_paper_model
+from uavcoverage.plugin.core.solve import SolveOptions, plan_mission
+from uavcoverage.plugin.core.solvers import NO_SOLUTION, SolveOutcome
+from uavcoverage.plugin.core.strong_model import canonical_tours, solve_strong_model
+from uavcoverage.plugin.core.validate import validate_plan
+
+
+def never() -> bool:
+    return False
+
+
+def strong(instance, time_limit_s=20.0, **kwargs):
+    return solve_strong_model(instance, "highs", time_limit_s, 0.0, never, **kwargs)
+
+
+@pytest.mark.parametrize("avoid_diagonals", [True, False])
+@pytest.mark.parametrize("case", list(SMALL), ids=list(SMALL))
+def test_the_optimum_is_the_brute_force_one(case, avoid_diagonals):
+    rows, base, fleet = SMALL[case]
+    times, instance = geometric(rows, base, fleet, avoid_diagonals)
+    result = strong(instance)
+    assert result.status == "optimal"
+    assert result.objective_s == pytest.approx(brute_force_optimum(instance), rel=1e-7)
+    assert result.lower_bound_s == pytest.approx(result.objective_s, rel=1e-6)
+    report = check_as_plan(result, rows, base, fleet, times)
+    assert report.ok, report.problems
+
+
+PAPER_CASES = {
+    "square, 2 UAVs, no diagonals": (rectangle(4, 400.0), (200.0, -100.0), Fleet.uniform(2, 10.0, 3600.0, 2, 0.0),
+                                     True),
+    "square, 2 UAVs, diagonals": (rectangle(4, 400.0), (200.0, -100.0), Fleet.uniform(2, 10.0, 3600.0, 2, 0.0),
+                                  False),
+    "strip, one operator": (rectangle(4, 1600.0), (-200.0, 200.0), Fleet.uniform(3, 15.0, 1800.0, 1, 120.0), True),
+    "ragged, two operators": (ragged(4, 9), (600.0, -100.0), Fleet.uniform(3, 12.0, 1200.0, 2, 60.0), True),
+}
+
+
+@pytest.mark.parametrize("case", list(PAPER_CASES), ids=list(PAPER_CASES))
+def test_the_same_optimum_as_the_papers_own_model(case):
+    rows, base, fleet, avoid = PAPER_CASES[case]
+    times, instance = geometric(rows, base, fleet, avoid)
+    paper = solve_paper_model(instance, "highs", 30.0, 0.0, never, valid_inequalities=False)
+    ours = strong(instance)
+    assert paper.status == ours.status == "optimal"
+    assert ours.objective_s == pytest.approx(paper.objective_s, rel=1e-7)
+    assert check_as_plan(ours, rows, base, fleet, times).ok
+
+
+def unproven_instance():
+    """Six uneven rows, three UAVs, one operator: the heuristic plan does not meet the bound."""
+    rows, base, fleet = ragged(6, 4), (-150.0, 200.0), Fleet.uniform(3, 12.0, 1800.0, 1, 90.0)
+    times, instance = geometric(rows, base, fleet)
+    start = heuristic_tours(instance)
+    assert as_result(instance, start).objective_s > mission_lower_bound(instance) * (1 + 1e-6)
+    return rows, base, fleet, times, instance
+
+
+def test_the_solver_starts_from_the_heuristic_plan():
+    *_, instance = unproven_instance()
+    heard = []
+    result = strong(instance, on_progress=lambda best, bound: heard.append((best, bound)))
+    first_best = heard[0][0]                                   # the heuristic plan, before the solve
+    assert first_best == pytest.approx(as_result(instance, heuristic_tours(instance)).objective_s, rel=1e-9)
+    solver_incumbents = [best for best, _ in heard[1:] if best < inf]
+    assert solver_incumbents, "HiGHS reported no incumbent: the MIP start was not taken"
+    assert solver_incumbents[0] <= first_best * (1 + 1e-9)
+    assert result.status == "optimal" and result.objective_s <= first_best + 1e-9
+
+
+def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypatch):
+    rows, base, fleet, times, instance = unproven_instance()
+    monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
+    result = strong(instance)
+    start = as_result(instance, heuristic_tours(instance)).objective_s
+    lower = mission_lower_bound(instance)
+    assert result.status == "time limit"
+    assert result.objective_s == pytest.approx(start, rel=1e-9)
+    assert result.lower_bound_s == pytest.approx(lower)
+    assert result.gap == pytest.approx((start - lower) / start)
+    assert check_as_plan(result, rows, base, fleet, times).ok
+
+
+def test_too_large_a_model_is_not_built(monkeypatch):
+    *_, instance = unproven_instance()
+    monkeypatch.setattr(strong_model, "MAX_LEGS", 0)
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the MILP was built")
+
+    monkeypatch.setattr(strong_model, "_StrongModel", refuse)
+    result = strong(instance)
+    assert result.status == "time limit" and 0 < result.gap < 1
+
+
+def test_canonical_order_is_never_slower_and_is_what_the_symmetry_cuts_want():
+    # four identical UAVs, two operators (delays t, t, 2t, 2t): reshuffle a plan's routes and put them back
+    rows, base, fleet = rectangle(10, 1000.0), (-100.0, 500.0), Fleet.uniform(4, 10.0, 3600.0, 2, 100.0)
+    _, instance = geometric(rows, base, fleet)
+    tours = heuristic_tours(instance)
+    shuffled = tuple(tours[k] for k in (3, 2, 1, 0))
+    ordered = canonical_tours(instance, shuffled)
+    assert sorted(ordered) == sorted(tours)
+    assert as_result(instance, ordered).objective_s <= as_result(instance, shuffled).objective_s + 1e-9
+    flights = [as_result(instance, ordered).objective_s and instance.land_time(k, t) - instance.setup_delays[k]
+               if t else 0.0 for k, t in enumerate(ordered)]
+    assert min(flights[:2]) >= max(flights[2:]) - 1e-9               # longer flights launch first
+
+    def first_row(tour):
+        return min((node + 1) // 2 for node in tour[1:-1]) if tour else 99
+
+    assert first_row(ordered[0]) < first_row(ordered[1]) or not ordered[1]
+
+
+def spy(monkeypatch, name):
+    calls = []
+    real = getattr(solve_module, name)
+
+    def recording(*args, **kwargs):
+        calls.append(kwargs)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(solve_module, name, recording)
+    return calls
+
+
+@pytest.mark.parametrize("formulation", ["strong", "paper"])
+def test_plan_mission_honours_the_formulation(monkeypatch, formulation):
+    strong_calls, paper_calls = spy(monkeypatch, "solve_strong_model"), spy(monkeypatch, "solve_paper_model")
+    rows, base, fleet = SMALL["field strip, setup"]
+    plan = plan_mission(rows, base, fleet, SolveOptions(formulation=formulation, balancing="none",
+                                                        time_limit_s=20))
+    assert validate_plan(plan, rows, fleet).ok
+    assert plan.status == "optimal"
+    if formulation == "strong":
+        assert strong_calls and not paper_calls
+    else:
+        assert paper_calls and not strong_calls
+        assert all(call["valid_inequalities"] is False for call in paper_calls)   # the paper's own model
+
+
+def test_strong_is_the_default_and_unknown_formulations_are_refused():
+    assert SolveOptions().formulation == "strong"
+    rows, base, fleet = SMALL["square, 2 UAVs"]
+    with pytest.raises(PlanningError) as caught:
+        plan_mission(rows, base, fleet, SolveOptions(formulation="clever"))
+    assert caught.value.parameter == "FORMULATION"
+
+
+def test_plan_mission_returns_the_heuristic_plan_when_the_milp_finds_nothing(monkeypatch):
+    rows, base, fleet, *_ = unproven_instance()
+    monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
+    plan = plan_mission(rows, base, fleet, SolveOptions(balancing="none", time_limit_s=10))
+    assert validate_plan(plan, rows, fleet).ok
+    assert plan.status == "time limit" and plan.gap > 0
+    assert plan.lower_bound_s == pytest.approx(mission_lower_bound(unproven_instance()[-1]))
+
+
+def test_progress_follows_the_bound_and_the_best_plan():
+    rows, base, fleet, *_ = unproven_instance()
+
+    class Recorder:
+        def __init__(self):
+            self.seen = []
+
+        def is_canceled(self):
+            return False
+
+        def report(self, fraction, message=""):
+            self.seen.append((fraction, message))
+
+    recorder = Recorder()
+    plan = plan_mission(rows, base, fleet, SolveOptions(balancing="none", time_limit_s=20), recorder)
+    fractions = [fraction for fraction, _ in recorder.seen]
+    assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    assert any(message.startswith("Best plan") for _, message in recorder.seen)
+    assert plan.status == "optimal" and np.isclose(plan.gap, 0.0, atol=1e-6)
