@@ -244,6 +244,70 @@
       <translation>A opacidade da cor deve estar entre 0 e 255; foi recebido {alpha}.</translation>
     </message>
     <message>
+      <source>Checking the mission</source>
+      <translation>Verificando a missão</translation>
+    </message>
+    <message>
+      <source>Building the plan</source>
+      <translation>Montando o plano</translation>
+    </message>
+    <message>
+      <source>Solving the routing problem</source>
+      <translation>Resolvendo o problema de roteamento</translation>
+    </message>
+    <message>
+      <source>There are no rows to fly: check the area (INPUT) and the camera settings.</source>
+      <translation>Não há faixas a percorrer: verifique a área (INPUT) e as configurações da câmera.</translation>
+    </message>
+    <message>
+      <source>Unknown FORMULATION "{name}": choose strong or paper.</source>
+      <translation>FORMULATION desconhecida "{name}": escolha strong ou paper.</translation>
+    </message>
+    <message>
+      <source>Unknown BALANCING "{name}": choose iterative, none, weighted_count or weighted_mean.</source>
+      <translation>BALANCING desconhecido "{name}": escolha iterative, none, weighted_count ou weighted_mean.</translation>
+    </message>
+    <message>
+      <source>UAV_COUNT must be from 1 to MAX_UAVS ({uavs}).</source>
+      <translation>UAV_COUNT deve estar entre 1 e MAX_UAVS ({uavs}).</translation>
+    </message>
+    <message>
+      <source>UAV_COUNT asks for {count} UAVs but there are only {rows} rows, and each launched UAV flies at least one: lower UAV_COUNT.</source>
+      <translation>UAV_COUNT pede {count} VANTs, mas há apenas {rows} faixas, e cada VANT lançado percorre pelo menos uma: reduza UAV_COUNT.</translation>
+    </message>
+    <message>
+      <source>The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is {fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, or cover a smaller area.</source>
+      <translation>As faixas exigem pelo menos {need} min de voo no total, mas as baterias dos {fleet} VANTs permitem {capacity} min somadas: seriam necessários pelo menos {uavs} VANTs, e MAX_UAVS é {fleet}. Aumente MAX_UAVS ou MAX_FLIGHT_TIME, ou cubra uma área menor.</translation>
+    </message>
+    <message>
+      <source>Internal error: the plan failed its own check ({problems}). Please report this.</source>
+      <translation>Erro interno: o plano não passou na sua própria verificação ({problems}). Por favor, relate este problema.</translation>
+    </message>
+    <message>
+      <source>Row {row} needs {need} min of flight (base → row → base), the longest battery allows {battery} min. Raise MAX_FLIGHT_TIME, choose a BASE closer to the area, or a SWEEP_ANGLE that gives shorter rows.</source>
+      <translation>A faixa {row} exige {need} min de voo (base → faixa → base), mas a maior autonomia da bateria permite {battery} min. Aumente MAX_FLIGHT_TIME, escolha uma BASE mais próxima da área ou um SWEEP_ANGLE que gere faixas mais curtas.</translation>
+    </message>
+    <message>
+      <source>Best plan {best:.2f} min, proven bound {bound:.2f} min</source>
+      <translation>Melhor plano: {best:.2f} min; limite comprovado: {bound:.2f} min</translation>
+    </message>
+    <message>
+      <source>No plan with exactly {count} UAVs flies every row within the batteries: change UAV_COUNT (or leave it empty to let the planner choose), or raise MAX_FLIGHT_TIME.</source>
+      <translation>Nenhum plano com exatamente {count} VANTs percorre todas as faixas dentro da autonomia das baterias: altere UAV_COUNT (ou deixe-o vazio para que o planejador escolha) ou aumente MAX_FLIGHT_TIME.</translation>
+    </message>
+    <message>
+      <source>No plan flies every row within the batteries ({battery} min of flight at most): raise MAX_FLIGHT_TIME or MAX_UAVS, or choose a BASE closer to the area.</source>
+      <translation>Nenhum plano percorre todas as faixas dentro da autonomia das baterias ({battery} min de voo, no máximo): aumente MAX_FLIGHT_TIME ou MAX_UAVS, ou escolha uma BASE mais próxima da área.</translation>
+    </message>
+    <message>
+      <source>No plan was found within the time limit of {seconds:g} s; raise TIME_LIMIT.</source>
+      <translation>Nenhum plano foi encontrado dentro do limite de tempo de {seconds:g} s; aumente TIME_LIMIT.</translation>
+    </message>
+    <message>
+      <source>Solving the routing problem, round {round}</source>
+      <translation>Resolvendo o problema de roteamento, rodada {round}</translation>
+    </message>
+    <message>
       <source>TIME_LIMIT must be more than 0 seconds.</source>
       <translation>TIME_LIMIT deve ser maior que 0 segundos.</translation>
     </message>
@@ -266,6 +330,86 @@
     <message>
       <source>The {solver} solver failed ({error}); try the other SOLVER.</source>
       <translation>O solver {solver} falhou ({error}); tente o outro SOLVER.</translation>
+    </message>
+    <message>
+      <source>setup delay</source>
+      <translation>atraso de preparação</translation>
+    </message>
+    <message>
+      <source>setup start</source>
+      <translation>início da preparação</translation>
+    </message>
+    <message>
+      <source>flight time</source>
+      <translation>tempo de voo</translation>
+    </message>
+    <message>
+      <source>length</source>
+      <translation>comprimento</translation>
+    </message>
+    <message>
+      <source>landing time</source>
+      <translation>horário de pouso</translation>
+    </message>
+    <message>
+      <source>UAV {k}: {what} is {reported:.6f}, recomputed {expected:.6f}.</source>
+      <translation>VANT {k}: {what} = {reported:.6f}, mas o valor recalculado é {expected:.6f}.</translation>
+    </message>
+    <message>
+      <source>Launch orders are {orders}, not 1 … {count}.</source>
+      <translation>As ordens de lançamento são {orders}, e não 1 … {count}.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: operator is {operator}, expected {expected}.</source>
+      <translation>VANT {k}: o operador é {operator}, mas era esperado {expected}.</translation>
+    </message>
+    <message>
+      <source>UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min.</source>
+      <translation>O VANT {k} voa {flight:.2f} min, mas sua bateria permite {battery:.2f} min.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: {count} waypoints cannot be base, row ends in pairs, base.</source>
+      <translation>VANT {k}: {count} pontos de passagem não podem formar a sequência base, extremidades de faixa em pares, base.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: its row list does not match its waypoints.</source>
+      <translation>VANT {k}: sua lista de faixas não corresponde aos seus pontos de passagem.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: waypoints {a} ({kind_a}, row {row_a}) and {b} ({kind_b}, row {row_b}) are not the two ends of one row.</source>
+      <translation>VANT {k}: os pontos de passagem {a} ({kind_a}, faixa {row_a}) e {b} ({kind_b}, faixa {row_b}) não são as duas extremidades de uma mesma faixa.</translation>
+    </message>
+    <message>
+      <source>The mission time is {reported:.3f} s, recomputed {expected:.3f} s.</source>
+      <translation>O tempo de missão é {reported:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
+    </message>
+    <message>
+      <source>The lower bound {lower:.3f} s is above the mission time {mission:.3f} s.</source>
+      <translation>O limite inferior de {lower:.3f} s é maior que o tempo de missão de {mission:.3f} s.</translation>
+    </message>
+    <message>
+      <source>The gap {gap:.6f} does not follow from the mission time and the lower bound.</source>
+      <translation>O gap {gap:.6f} não é coerente com o tempo de missão e o limite inferior.</translation>
+    </message>
+    <message>
+      <source>{name} flies {times} routes; the fleet has it {count} time(s).</source>
+      <translation>{name} voa {times} rotas, mas aparece {count} vez(es) na frota.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: waypoint {index} has ETA {eta:.3f} s, recomputed {expected:.3f} s.</source>
+      <translation>VANT {k}: o ponto de passagem {index} tem ETA de {eta:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: the route does not start and end at the base.</source>
+      <translation>VANT {k}: a rota não começa e termina na base.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: the waypoints of row {row} are not at that row's two ends.</source>
+      <translation>VANT {k}: os pontos de passagem da faixa {row} não estão nas duas extremidades dessa faixa.</translation>
+    </message>
+    <message>
+      <source>Row {row} is flown {times} times instead of once.</source>
+      <translation>A faixa {row} é percorrida {times} vezes em vez de uma só.</translation>
     </message>
     <message>
       <source>This algorithm needs Python packages that QGIS cannot import: {reasons}. Install them with the qpip plugin (Plugins &gt; Manage and Install Plugins &gt; qpip, then restart QGIS), or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs} "numpy&lt;2"</source>
@@ -508,6 +652,10 @@
       <translation>O plano não passou na verificação independente: {problems}</translation>
     </message>
     <message>
+      <source>Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above the best possible mission time.</source>
+      <translation>Limite inferior comprovado de {bound:.2f} min: o plano está no máximo {gap:.2f} % acima do melhor tempo de missão possível.</translation>
+    </message>
+    <message>
       <source>UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, lands {land:.1f} min, battery {battery:.0f} %.</source>
       <translation>VANT {k} ({name}): {rows} faixas, decolagem em {launch:.1f} min, voo de {flight:.1f} min, pouso em {land:.1f} min, bateria {battery:.0f} %.</translation>
     </message>
@@ -572,6 +720,10 @@
       <translation>O modo Iterativo fixa a rota mais longa, remove o VANT dela e suas faixas e resolve de novo para o restante, de modo que nenhum VANT faça desvios inúteis (§3.2). Os objetivos ponderados são a primeira estratégia do artigo.</translation>
     </message>
     <message>
+      <source>Strong starts from a fast constructive plan improved by local search, proves a lower bound from the setup and work structure and solves a model where each row is one cluster with a direction choice; it never returns a plan worse than its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves only small missions.</source>
+      <translation>O modo Forte parte de um plano construtivo rápido, melhorado por busca local, comprova um limite inferior a partir da estrutura de preparação e de trabalho e resolve um modelo em que cada faixa é um cluster com escolha de sentido; ele nunca retorna um plano pior que o seu plano rápido. O modo Artigo resolve o modelo de roteamento exatamente como Avellar et al. o escrevem, o que só comprova a otimalidade de missões pequenas.</translation>
+    </message>
+    <message>
       <source>HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP.</source>
       <translation>O HiGHS (highspy) roda dentro do QGIS; o CBC é o solver que acompanha o PuLP.</translation>
     </message>
@@ -616,6 +768,10 @@
       <translation>Balanceamento das rotas</translation>
     </message>
     <message>
+      <source>MILP formulation</source>
+      <translation>Formulação MILP</translation>
+    </message>
+    <message>
       <source>MILP solver</source>
       <translation>Solver MILP</translation>
     </message>
@@ -646,6 +802,14 @@
     <message>
       <source>Weighted: mission time + ρ·(mean UAV time)</source>
       <translation>Ponderado: tempo de missão + ρ·(tempo médio por VANT)</translation>
+    </message>
+    <message>
+      <source>Strong: fast plan, proven bounds, rows as clusters (default)</source>
+      <translation>Forte: plano rápido, limites comprovados, faixas como clusters (padrão)</translation>
+    </message>
+    <message>
+      <source>Paper: eqs. 5–16 exactly as published</source>
+      <translation>Artigo: eqs. 5–16 exatamente como publicadas</translation>
     </message>
     <message>
       <source>FLEET lacks the column(s) {columns}; it needs name, speed_ms and max_flight_min.</source>
