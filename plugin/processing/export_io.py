@@ -11,9 +11,6 @@ from ..core.palette import uav_color
 from ..core.text import tr
 from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
 
-WGS84 = QgsCoordinateReferenceSystem("EPSG:4326")
-
-
 def _require_fields(source, spec, parameter: str) -> None:
     if source is None:
         raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter), parameter)
@@ -26,7 +23,9 @@ def _require_fields(source, spec, parameter: str) -> None:
 
 
 def _to_wgs84(source, context) -> QgsCoordinateTransform:
-    return QgsCoordinateTransform(source.sourceCrs(), WGS84, context.transformContext())
+    # A CRS made per call: a module-level QGIS object would outlive QgsApplication and crash at exit.
+    return QgsCoordinateTransform(source.sourceCrs(), QgsCoordinateReferenceSystem("EPSG:4326"),
+                                  context.transformContext())
 
 
 def _optional_int(value) -> int | None:

@@ -22,18 +22,24 @@ def utm_plan(plugin, tmp_path_factory):
     from conftest import SAMPLE
 
     out = tmp_path_factory.mktemp("utm_plan")
-    field = processing.run("native:reprojectlayer", {"INPUT": f"{SAMPLE}|layername=field",
-                                                     "TARGET_CRS": "EPSG:32723", "OUTPUT": "TEMPORARY_OUTPUT"})
+    field = str(out / "field_utm.gpkg")
+    processing.run("native:reprojectlayer", {"INPUT": f"{SAMPLE}|layername=field", "TARGET_CRS": "EPSG:32723",
+                                             "OUTPUT": field})
     result = processing.run("uavcoverage:planmission", {
-        "INPUT": field["OUTPUT"], "BASE": "-44.2087556,-19.4784191 [EPSG:4326]", "SENSOR_WIDTH": 6.17,
+        "INPUT": field, "BASE": "-44.2087556,-19.4784191 [EPSG:4326]", "SENSOR_WIDTH": 6.17,
         "FOCAL_LENGTH": 5.0, "ALTITUDE": 110, "SIDE_OVERLAP": 30, "SENSOR_HEIGHT": 4.55, "FRONT_OVERLAP": 75,
         "MAX_UAVS": 3, "SETUP_TIME": 2, "MAX_FLIGHT_TIME": 20, "SPEED": 15, "TIME_LIMIT": 20,
         "OUTPUT_ROUTES": str(out / "routes.gpkg"), "OUTPUT_WAYPOINTS": str(out / "waypoints.gpkg"),
         "OUTPUT_ROWS": str(out / "rows.gpkg")})
-    routes = QgsVectorLayer(result["OUTPUT_ROUTES"], "routes", "ogr")
-    waypoints = QgsVectorLayer(result["OUTPUT_WAYPOINTS"], "waypoints", "ogr")
-    assert routes.crs().authid() == "EPSG:32723"
-    return field["OUTPUT"], routes, waypoints
+    return field, result["OUTPUT_ROUTES"], result["OUTPUT_WAYPOINTS"]
+
+
+def open_plan(utm_plan):
+    """The plan's layers, opened in the test that reads them."""
+    area, routes, waypoints = utm_plan
+    routes, waypoints = QgsVectorLayer(routes, "routes", "ogr"), QgsVectorLayer(waypoints, "waypoints", "ogr")
+    assert routes.crs().authid() == waypoints.crs().authid() == "EPSG:32723"
+    return area, routes, waypoints
 
 
 def wgs84_waypoints(waypoints):
@@ -53,7 +59,7 @@ def coordinates(element):
 
 @pytest.mark.parametrize("name", ["plan.kml", "plan.kmz"])
 def test_kml_matches_the_layers_reprojected(utm_plan, tmp_path, name):
-    area, routes, waypoints = utm_plan
+    area, routes, waypoints = open_plan(utm_plan)
     path = tmp_path / name
     processing.run("uavcoverage:exportkml", {"ROUTES": routes, "WAYPOINTS": waypoints, "AREA": area,
                                              "EXTRUDE": True, "OUTPUT": str(path)})
@@ -81,7 +87,7 @@ def test_kml_matches_the_layers_reprojected(utm_plan, tmp_path, name):
 
 
 def test_mission_files_follow_the_waypoints(utm_plan, tmp_path):
-    _, routes, waypoints = utm_plan
+    _, routes, waypoints = open_plan(utm_plan)
     result = processing.run("uavcoverage:exportmission", {"ROUTES": routes, "WAYPOINTS": waypoints, "FORMAT": 2,
                                                           "OUTPUT_FOLDER": str(tmp_path)})
     expected = wgs84_waypoints(waypoints)
@@ -110,9 +116,11 @@ def test_mission_files_follow_the_waypoints(utm_plan, tmp_path):
 
 
 def test_layers_that_are_not_a_plan_are_refused_in_words(utm_plan, tmp_path):
-    area, _, waypoints = utm_plan
-    lines = processing.run("native:polygonstolines", {"INPUT": area, "OUTPUT": "TEMPORARY_OUTPUT"})["OUTPUT"]
+    area, _, waypoints = open_plan(utm_plan)
+    lines = str(tmp_path / "lines.gpkg")
+    processing.run("native:polygonstolines", {"INPUT": area, "OUTPUT": lines})
     with pytest.raises(QgsProcessingException, match="ROUTES lacks the field"):
         processing.run("uavcoverage:exportkml", {"ROUTES": lines, "WAYPOINTS": waypoints,
                                                  "OUTPUT": str(tmp_path / "x.kml")})
     assert not (tmp_path / "x.kml").exists()
+
