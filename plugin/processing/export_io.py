@@ -11,6 +11,7 @@ from ..core.palette import uav_color
 from ..core.text import tr
 from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
 
+
 def _require_fields(source, spec, parameter: str) -> None:
     if source is None:
         raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter), parameter)
