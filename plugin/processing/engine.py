@@ -18,10 +18,14 @@ except ImportError as error:
     GEOMETRY_ERROR = str(error)
 
 try:
+    import pulp
+
     from ..core import solve, solvers, validate
 
     solvers.silence_highs_banner()
+    if hasattr(pulp, "set_v4_migration_warnings"):  # pulp 3.3: keep its PuLP-4 notices out of the QGIS log
+        pulp.set_v4_migration_warnings(False)
     SOLVER_ERROR = None
 except ImportError as error:
-    solve = solvers = validate = None
+    pulp = solve = solvers = validate = None
     SOLVER_ERROR = str(error)
