@@ -33,8 +33,6 @@ class Requirement:
 
 GEOMETRY = (Requirement("shapely", "shapely>=2", min_major=2), Requirement("pyproj", "pyproj"))
 SOLVERS = (Requirement("pulp", "pulp>=2.8,<4"),)
-HIGHS = (Requirement("highspy", "highspy>=1.7"),)
-"""HiGHS is the default solver; without it CBC (bundled with pulp) still plans."""
 
 
 def missing(requirements) -> list[tuple[Requirement, str]]:

@@ -8,9 +8,7 @@ from qgis.core import (
     Qgis,
     QgsFeatureSink,
     QgsProcessing,
-    QgsProcessingAlgorithm,
     QgsProcessingParameterDefinition,
-    QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
@@ -29,27 +27,19 @@ SOURCE_POLYGON = _first(lambda: Qgis.ProcessingSourceType.VectorPolygon, lambda:
 SOURCE_LINE = _first(lambda: Qgis.ProcessingSourceType.VectorLine, lambda: QgsProcessing.TypeVectorLine)
 SOURCE_POINT = _first(lambda: Qgis.ProcessingSourceType.VectorPoint, lambda: QgsProcessing.TypeVectorPoint)
 SOURCE_TABLE = _first(lambda: Qgis.ProcessingSourceType.Vector, lambda: QgsProcessing.TypeVector)
-SOURCE_ANY_GEOMETRY = _first(lambda: Qgis.ProcessingSourceType.VectorAnyGeometry,
-                             lambda: QgsProcessing.TypeVectorAnyGeometry)
 
 NUMBER_DOUBLE = _first(lambda: Qgis.ProcessingNumberParameterType.Double,
                        lambda: QgsProcessingParameterNumber.Double)
 NUMBER_INTEGER = _first(lambda: Qgis.ProcessingNumberParameterType.Integer,
                         lambda: QgsProcessingParameterNumber.Integer)
-FILE_FOLDER = _first(lambda: Qgis.ProcessingFileParameterBehavior.Folder, lambda: QgsProcessingParameterFile.Folder)
 
 FLAG_ADVANCED = _first(lambda: Qgis.ProcessingParameterFlag.Advanced,
                        lambda: QgsProcessingParameterDefinition.FlagAdvanced)
-FLAG_OPTIONAL = _first(lambda: Qgis.ProcessingParameterFlag.Optional,
-                       lambda: QgsProcessingParameterDefinition.FlagOptional)
-ALG_FLAG_CAN_CANCEL = _first(lambda: Qgis.ProcessingAlgorithmFlag.CanCancel,
-                             lambda: QgsProcessingAlgorithm.FlagCanCancel)
 
 WKB_LINESTRING_Z = _first(lambda: Qgis.WkbType.LineStringZ, lambda: QgsWkbTypes.LineStringZ)
 WKB_LINESTRING = _first(lambda: Qgis.WkbType.LineString, lambda: QgsWkbTypes.LineString)
 WKB_POINT_Z = _first(lambda: Qgis.WkbType.PointZ, lambda: QgsWkbTypes.PointZ)
 WKB_NO_GEOMETRY = _first(lambda: Qgis.WkbType.NoGeometry, lambda: QgsWkbTypes.NoGeometry)
-GEOMETRY_POLYGON = _first(lambda: Qgis.GeometryType.Polygon, lambda: QgsWkbTypes.PolygonGeometry)
 
 FAST_INSERT = _first(lambda: QgsFeatureSink.Flag.FastInsert, lambda: QgsFeatureSink.FastInsert)
 
@@ -59,11 +49,9 @@ if Qgis.QGIS_VERSION_INT >= 33800:
     FIELD_INT = QMetaType.Type.Int
     FIELD_DOUBLE = QMetaType.Type.Double
     FIELD_STRING = QMetaType.Type.QString
-    FIELD_BOOL = QMetaType.Type.Bool
 else:
     from qgis.PyQt.QtCore import QVariant
 
     FIELD_INT = QVariant.Int
     FIELD_DOUBLE = QVariant.Double
     FIELD_STRING = QVariant.String
-    FIELD_BOOL = QVariant.Bool
