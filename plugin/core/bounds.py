@@ -44,17 +44,17 @@ from .graph import BASE_NODE, end_node, row_count, start_node
 from .milp import RoutingInstance
 
 
-def _passes(rows: int) -> tuple[np.ndarray, np.ndarray]:
+def pass_nodes(rows: int) -> tuple[np.ndarray, np.ndarray]:
     """(R, 2) entry and exit nodes of each row flown forward (o = 0) or reversed (o = 1)."""
     starts = np.array([start_node(r) for r in range(1, rows + 1)])
     ends = np.array([end_node(r) for r in range(1, rows + 1)])
     return np.stack([starts, ends], axis=1), np.stack([ends, starts], axis=1)
 
 
-def _links(times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> np.ndarray:
+def pass_links(times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> np.ndarray:
     """(R, 2, R, 2) time from pass (r, o) to pass (q, p); inf where not allowed (q = r, or a
     diagonal under eqs. 13–14: the next row must be flown in the other direction)."""
-    first, last = _passes(rows)
+    first, last = pass_nodes(rows)
     link = times_k[last[:, :, None, None], first[None, None, :, :]].astype(float)
     link[np.arange(rows), :, np.arange(rows), :] = np.inf
     if avoid_diagonals:
@@ -73,13 +73,13 @@ def flight_lower_bound(instance: RoutingInstance, launched: int) -> float:
     if launched > rows:
         return inf
     fastest = np.min(np.asarray(instance.times, dtype=float), axis=0)
-    first, last = _passes(rows)
+    first, last = pass_nodes(rows)
     along = fastest[first, last]                                  # (R, 2)
     out_of_base = fastest[BASE_NODE, first]                       # (R, 2)
     home = fastest[last, BASE_NODE]                               # (R, 2)
     if rows == 1:
         return float(np.min(out_of_base + along + home))
-    link = _links(fastest, rows, instance.avoid_diagonals)
+    link = pass_links(fastest, rows, instance.avoid_diagonals)
     to_next = link.min(axis=(2, 3))                               # (R, 2): cheapest leg on to a row
     from_previous = link.min(axis=(0, 1))                         # (R, 2): cheapest leg in from a row
     exits = _work(along + to_next, along + home, out_of_base.min(axis=1), launched)
@@ -97,12 +97,12 @@ def sortie_lower_bound(instance: RoutingInstance, slot: int) -> float:
     """s_k: the least flight of any tour of ``slot`` that flies at least one row."""
     own = np.asarray(instance.times[slot], dtype=float)
     rows = row_count(instance.node_count)
-    first, last = _passes(rows)
+    first, last = pass_nodes(rows)
     along, out_of_base, home = own[first, last], own[BASE_NODE, first], own[last, BASE_NODE]
     alone = float(np.min(out_of_base + along + home))
     if rows == 1:
         return alone
-    between = float(_links(own, rows, instance.avoid_diagonals).min())
+    between = float(pass_links(own, rows, instance.avoid_diagonals).min())
     return min(alone, float(np.min(out_of_base + along)) + between + float(np.min(along + home)))
 
 
@@ -125,12 +125,12 @@ def least_flights(instance: RoutingInstance, slot: int) -> np.ndarray:
     raised with eqs. 13–14 by the side on which a tour of n rows must come home."""
     own = np.asarray(instance.times[slot], dtype=float)
     rows = row_count(instance.node_count)
-    first, last = _passes(rows)
+    first, last = pass_nodes(rows)
     along, out_of_base, home = own[first, last], own[BASE_NODE, first], own[last, BASE_NODE]
     ends = float(out_of_base.min()) + float((along + home).min())
     if rows == 1:
         return np.array([ends])
-    link = _links(own, rows, instance.avoid_diagonals).min(axis=(2, 3))      # (R, 2)
+    link = pass_links(own, rows, instance.avoid_diagonals).min(axis=(2, 3))      # (R, 2)
     onward = np.sort((along + link).min(axis=1))
     least = ends + np.concatenate(([0.0], np.cumsum(onward[:rows - 1])))
     if instance.avoid_diagonals:

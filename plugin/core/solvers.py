@@ -120,8 +120,9 @@ class _CancellableHighs(pulp.HiGHS):
     label = "HiGHS"
 
     def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float,
-                 on_progress: ProgressHook | None = None):
-        super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap)
+                 on_progress: ProgressHook | None = None, presolve: bool = True):
+        options = {} if presolve else {"presolve": "off"}
+        super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap, **options)
         self.is_canceled = is_canceled
         self.on_progress = on_progress
 
@@ -232,8 +233,10 @@ class _CancellableCbc(pulp.COIN_CMD):
 
     label = "CBC"
 
-    def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float, path: str):
-        super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap, path=path)
+    def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float, path: str,
+                 presolve: bool = True):
+        super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap, path=path,
+                         presolve=None if presolve else False)
         self.is_canceled = is_canceled
         self._log_bound: float | None = None
 
@@ -287,8 +290,11 @@ def _read_lower_bound(log_path: str) -> float | None:
 
 
 def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool],
-                on_progress: ProgressHook | None = None):
+                on_progress: ProgressHook | None = None, presolve: bool = True):
     """A pulp solver for ``name`` ("highs" or "cbc"), silent, stopped by ``is_canceled()``.
+
+    ``presolve=False`` skips the solver's presolve (on a set-partitioning model with tens of
+    thousands of columns HiGHS 1.16 spent 13 s in presolve and 0.6 s solving).
 
     ``on_progress`` hears the incumbent and the bound as they improve (HiGHS only: CBC runs
     as a separate program and says nothing until it ends).
@@ -307,14 +313,14 @@ def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Cal
                 tr("The HiGHS solver is not installed: install the Python package highspy "
                    "(pip install highspy), or choose the cbc SOLVER."), "SOLVER")
         silence_highs_banner()
-        return _CancellableHighs(is_canceled, time_limit_s, mip_gap, on_progress)
+        return _CancellableHighs(is_canceled, time_limit_s, mip_gap, on_progress, presolve)
     if key == "cbc":
         path = _cbc_path()
         if path is None:
             raise PlanningError(
                 tr("The CBC solver was not found: install PuLP with its bundled CBC (pip install pulp) "
                    "or put a cbc program on the PATH, or choose the highs SOLVER."), "SOLVER")
-        return _CancellableCbc(is_canceled, time_limit_s, mip_gap, path)
+        return _CancellableCbc(is_canceled, time_limit_s, mip_gap, path, presolve)
     raise PlanningError(
         tr('Unknown SOLVER "{name}": choose highs or cbc.').format(name=name), "SOLVER")
 

@@ -28,7 +28,10 @@ only on a launched UAV; z_{k+1} ≤ z_k and z_1 = 1 (UAV k is the k-th launched,
   also the solver's first incumbent and so its cutoff.
 
 :func:`solve_strong_model` never returns a plan slower than the heuristic one, and when the
-heuristic plan already meets the bound it is returned as proven optimal without a solve.
+heuristic plan already meets the bound it is returned as proven optimal without a solve. With
+the min-max objective it first tries the exact set partitioning of :mod:`.tour_partition`
+over every tour that could beat the heuristic plan; only when those tours are too many to
+list within :data:`PARTITION_SHARE` of the time limit does the MILP below run.
 Instances whose leg count exceeds :data:`MAX_LEGS` are not handed to the MILP (building and
 solving them would not finish in a useful time): they get the heuristic plan and its gap.
 """
@@ -47,10 +50,14 @@ from .graph import BASE_NODE, end_node, path_time, row_count, start_node
 from .heuristic import heuristic_tours
 from .milp import DEFAULT_RHO, OBJECTIVES, RoutingInstance, RoutingResult, bound_on_mission_time
 from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
+from .tour_partition import solve_by_partition
 
 MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14)."""
 HEURISTIC_SHARE = 0.15
+PARTITION_SHARE = 0.4
+"""Share of the time limit, from the start of the solve, for listing the tours that could beat
+the heuristic plan (:mod:`.tour_partition`); past it the MILP below takes over."""
 HEURISTIC_MAX_S = 5.0
 _TOLERANCE = 1e-9
 
@@ -326,6 +333,11 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
             on_progress(_mission(instance, start), lower)
         if objective == "minmax" and _mission(instance, start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
             return _result(instance, start, OPTIMAL, lower)
+    if objective == "minmax":
+        exact = solve_by_partition(instance, start, solver_name, started + PARTITION_SHARE * time_limit_s,
+                                   time_limit_s - (time.monotonic() - started), mip_gap, is_canceled, on_progress)
+        if exact is not None:
+            return _with_bound(instance, exact, lower)
     remaining = time_limit_s - (time.monotonic() - started)
     if leg_count(instance) > MAX_LEGS or remaining <= 0.05:
         if start is None:
@@ -348,6 +360,13 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     if start is not None and objective == "minmax" and _mission(instance, start) < _mission(instance, tours):
         tours = start
     return _result(instance, tours, outcome.status, bound)
+
+
+def _with_bound(instance: RoutingInstance, result: RoutingResult, lower: float) -> RoutingResult:
+    """``result`` with the bound of :mod:`.bounds` when that one is higher."""
+    if not result.tours or (result.lower_bound_s is not None and result.lower_bound_s >= lower):
+        return result
+    return _result(instance, result.tours, result.status, lower)
 
 
 def _feasible(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...]) -> bool:

@@ -32,9 +32,22 @@ def strong(instance, time_limit_s=20.0, **kwargs):
     return solve_strong_model(instance, "highs", time_limit_s, 0.0, never, **kwargs)
 
 
+@pytest.fixture
+def milp_only(monkeypatch):
+    """The strong model without its set-partitioning step (the path of instances too large for it)."""
+    monkeypatch.setattr(strong_model, "solve_by_partition", lambda *args, **kwargs: None)
+
+
+@pytest.fixture(params=["partition", "milp"])
+def either_path(request, monkeypatch):
+    if request.param == "milp":
+        monkeypatch.setattr(strong_model, "solve_by_partition", lambda *args, **kwargs: None)
+    return request.param
+
+
 @pytest.mark.parametrize("avoid_diagonals", [True, False])
 @pytest.mark.parametrize("case", list(SMALL), ids=list(SMALL))
-def test_the_optimum_is_the_brute_force_one(case, avoid_diagonals):
+def test_the_optimum_is_the_brute_force_one(case, avoid_diagonals, either_path):
     rows, base, fleet = SMALL[case]
     times, instance = geometric(rows, base, fleet, avoid_diagonals)
     result = strong(instance)
@@ -56,7 +69,7 @@ PAPER_CASES = {
 
 
 @pytest.mark.parametrize("case", list(PAPER_CASES), ids=list(PAPER_CASES))
-def test_the_same_optimum_as_the_papers_own_model(case):
+def test_the_same_optimum_as_the_papers_own_model(case, either_path):
     rows, base, fleet, avoid = PAPER_CASES[case]
     times, instance = geometric(rows, base, fleet, avoid)
     paper = solve_paper_model(instance, "highs", 30.0, 0.0, never, valid_inequalities=False)
@@ -75,7 +88,7 @@ def unproven_instance():
     return rows, base, fleet, times, instance
 
 
-def test_the_solver_starts_from_the_heuristic_plan():
+def test_the_solver_starts_from_the_heuristic_plan(milp_only):
     *_, instance = unproven_instance()
     heard = []
     result = strong(instance, on_progress=lambda best, bound: heard.append((best, bound)))
@@ -87,7 +100,7 @@ def test_the_solver_starts_from_the_heuristic_plan():
     assert result.status == "optimal" and result.objective_s <= first_best + 1e-9
 
 
-def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypatch):
+def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypatch, milp_only):
     rows, base, fleet, times, instance = unproven_instance()
     monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
     result = strong(instance)
@@ -100,7 +113,7 @@ def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypa
     assert check_as_plan(result, rows, base, fleet, times).ok
 
 
-def test_too_large_a_model_is_not_built(monkeypatch):
+def test_too_large_a_model_is_not_built(monkeypatch, milp_only):
     *_, instance = unproven_instance()
     monkeypatch.setattr(strong_model, "MAX_LEGS", 0)
 
@@ -166,7 +179,7 @@ def test_strong_is_the_default_and_unknown_formulations_are_refused():
     assert caught.value.parameter == "FORMULATION"
 
 
-def test_plan_mission_returns_the_heuristic_plan_when_the_milp_finds_nothing(monkeypatch):
+def test_plan_mission_returns_the_heuristic_plan_when_the_milp_finds_nothing(monkeypatch, milp_only):
     rows, base, fleet, *_ = unproven_instance()
     monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
     plan = plan_mission(rows, base, fleet, SolveOptions(balancing="none", time_limit_s=10))

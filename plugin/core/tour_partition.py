@@ -1,0 +1,162 @@
+"""Exact min-max routing by set partitioning over every tour that could beat a known plan.
+
+With the min-max objective (eq. 5), a plan is a choice of one set of rows S_k per launched
+UAV k, the sets partitioning the rows, each flown by the quickest tour over it; its mission
+time is V = max_k (d_k + flight_k(S_k)) (eqs. 6–7) with flight_k(S_k) ≤ L_k (eq. 8). A plan
+better than a known one of mission time U uses only sets with d_k + flight_k(S) < U, and
+:func:`.subset_tours.tour_table` lists every such set with its exact least flight. So the
+master problem below has the same optimum as eqs. 5–16 whenever that optimum is below U, and
+its infeasibility proves the known plan optimal. Without a known plan the cap is the battery:
+then infeasibility proves that no plan exists.
+
+Master, with λ_kS = 1 when UAV slot k flies the set S:
+
+    min V  subject to
+        Σ_{k, S ∋ r} λ_kS = 1                  every row once (eqs. 9, 10, 12)
+        z_k = Σ_S λ_kS,  z_1 = 1,  z_{k+1} ≤ z_k   one tour per launched UAV, UAV k the k-th launched
+        V ≥ d_k·z_k + Σ_S flight_k(S)·λ_kS     (eqs. 5–7)
+        Σ_k z_k = m                            when the number of UAVs is forced (eq. 15).
+
+Identical UAVs launched in the same batch (same travel times, battery and setup delay) are
+interchangeable: their sets are ordered by lowest row, which cuts off no plan up to relabelling.
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import pairwise
+
+import numpy as np
+import pulp
+
+from .graph import row_count
+from .milp import RoutingInstance, RoutingResult
+from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
+from .subset_tours import TooManyTours, TourTable, quickest_tour, tour_table
+
+MAX_TABLE_STATES = 8_000_000
+"""Largest layer of the tour enumeration, in (set, pass) values (8 bytes each)."""
+_STRICT = 1e-9
+
+
+@dataclass(frozen=True)
+class _Column:
+    slot: int
+    mask: int
+    flight: float
+
+
+def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
+            is_canceled: Callable[[], bool]) -> list[TourTable]:
+    """One table per slot: the sets it may fly in a plan better than ``ceiling`` (computed once for
+    slots with the same times), without sets so small that the other slots, flying their largest
+    sets, could not cover the rest."""
+    rows = row_count(instance.node_count)
+    times = np.asarray(instance.times, dtype=float)
+    caps = [float(instance.batteries[k]) if ceiling is None else
+            min(float(instance.batteries[k]), ceiling * (1 - _STRICT) - float(instance.setup_delays[k]))
+            for k in range(instance.slot_count)]
+
+    def stop() -> bool:
+        return is_canceled() or time.monotonic() > deadline
+
+    tables: list[TourTable] = []
+    for k in range(instance.slot_count):
+        shared = next((tables[j] for j in range(k) if np.array_equal(times[j], times[k]) and caps[j] >= caps[k]),
+                      None)
+        if shared is None:
+            shared = tour_table(times[k], rows, instance.avoid_diagonals, caps[k], MAX_TABLE_STATES, stop)
+        tables.append(shared)
+    tables = [t.within(cap) for t, cap in zip(tables, caps)]
+    most = [int(t.sizes().max(initial=0)) for t in tables]
+    return [t.at_least(rows - (sum(most) - most[k])) for k, t in enumerate(tables)]
+
+
+def _same_batch(instance: RoutingInstance, a: int, b: int) -> bool:
+    return (np.array_equal(instance.times[a], instance.times[b]) and instance.batteries[a] == instance.batteries[b]
+            and instance.setup_delays[a] == instance.setup_delays[b])
+
+
+def _lowest_row(mask: int) -> int:
+    return (mask & -mask).bit_length() - 1
+
+
+class _Master:
+    def __init__(self, instance: RoutingInstance, tables: list[TourTable]):
+        rows, slots = row_count(instance.node_count), instance.slot_count
+        problem = pulp.LpProblem("coverage_partition", pulp.LpMinimize)
+        longest = pulp.LpVariable("V", lowBound=0)
+        problem += longest
+        chosen: list[dict[pulp.LpVariable, _Column]] = []
+        covering: list[list[pulp.LpVariable]] = [[] for _ in range(rows)]
+        for k, table in enumerate(tables):
+            own = {}
+            for index, (mask, flight) in enumerate(zip(table.masks.tolist(), table.flights.tolist())):
+                var = pulp.LpVariable(f"t_{k}_{index}", cat=pulp.LpBinary)
+                own[var] = _Column(k, mask, flight)
+                for r in range(rows):
+                    if mask >> r & 1:
+                        covering[r].append(var)
+            chosen.append(own)
+        launched = [pulp.lpSum(list(own)) for own in chosen]
+        for r, vars_r in enumerate(covering):
+            problem += pulp.lpSum(vars_r) == 1, f"row_{r}"
+        for k in range(slots):
+            problem += launched[k] <= (1 if k == 0 else launched[k - 1]), f"launch_order_{k}"
+            flight = pulp.LpAffineExpression({var: column.flight for var, column in chosen[k].items()})
+            problem += longest >= float(instance.setup_delays[k]) * launched[k] + flight, f"time_{k}"
+        problem += launched[0] == 1, "first_uav_launches"
+        if instance.uav_count is not None:
+            problem += pulp.lpSum(launched) == instance.uav_count, "forced_count"
+        for a, b in pairwise(range(slots)):
+            if _same_batch(instance, a, b):
+                low_a = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[a].items()})
+                low_b = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[b].items()})
+                problem += low_b >= low_a + 1 - rows * (1 - launched[b]), f"batch_order_{a}"
+        self.problem, self.chosen, self.longest = problem, chosen, longest
+
+    def columns(self) -> list[_Column]:
+        return [column for own in self.chosen for var, column in own.items() if (var.varValue or 0) > 0.5]
+
+
+def _tours(instance: RoutingInstance, columns: list[_Column]) -> tuple[tuple[int, ...], ...]:
+    by_slot = {column.slot: column for column in columns}
+    rows = row_count(instance.node_count)
+    return tuple(
+        quickest_tour(instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1],
+                      instance.avoid_diagonals) if k in by_slot else ()
+        for k in range(instance.slot_count))
+
+
+def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], ...] | None, solver_name: str,
+                       enumeration_deadline: float, time_limit_s: float, mip_gap: float,
+                       is_canceled: Callable[[], bool],
+                       on_progress: ProgressHook | None = None) -> RoutingResult | None:
+    """The min-max optimum of ``instance`` (or the ``known`` plan, proven optimal), or a plan
+    and bound when the master stops at its time limit; None when the sets of rows that could
+    beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`)."""
+    started = time.monotonic()
+    ceiling = None if known is None else max(instance.land_time(k, tour) for k, tour in enumerate(known))
+    try:
+        tables = _tables(instance, ceiling, enumeration_deadline, is_canceled)
+    except TooManyTours:
+        return None
+    master = _Master(instance, tables)
+    remaining = time_limit_s - (time.monotonic() - started)
+    outcome = solve(master.problem, make_solver(solver_name, max(remaining, 0.05), mip_gap, is_canceled, on_progress,
+                                                    presolve=False))
+    if outcome.status == INFEASIBLE:
+        if known is None:
+            return RoutingResult((), None, None, INFEASIBLE, None)
+        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
+    if outcome.status == NO_SOLUTION:
+        if known is None:
+            return RoutingResult((), None, None, NO_SOLUTION, None)
+        bound = None if outcome.bound is None else min(outcome.bound, ceiling)
+        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
+    tours = _tours(instance, master.columns())
+    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+    bound = mission if outcome.status == OPTIMAL else min(outcome.bound if outcome.bound is not None else 0.0, mission)
+    gap = (mission - bound) / mission if mission > 0 else 0.0
+    return RoutingResult(tours, mission, bound, outcome.status, gap)
