@@ -55,6 +55,9 @@ from .tour_partition import solve_by_partition
 MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14)."""
 HEURISTIC_SHARE = 0.15
+QUICK_SHARE = 0.02
+QUICK_MAX_S = 1.0
+"""Time for a first set-partitioning attempt against the heuristic's first plan."""
 PARTITION_SHARE = 0.4
 """Share of the time limit, from the start of the solve, for listing the tours that could beat
 the heuristic plan (:mod:`.tour_partition`); past it the MILP below takes over."""
@@ -322,11 +325,19 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     lower = min(allowed)
     if not isfinite(lower):
         return RoutingResult((), None, None, INFEASIBLE, None)
+    candidates = [initial_tours] if initial_tours is not None and _feasible(instance, initial_tours) else []
+    if objective == "minmax":
+        quick = _quick_partition(instance, solver_name, min(QUICK_SHARE * time_limit_s, QUICK_MAX_S), mip_gap,
+                                 is_canceled, on_progress)
+        if quick is not None and quick.status == OPTIMAL:
+            return _with_bound(instance, quick, lower)
+        if quick is not None and quick.tours:
+            candidates.append(quick.tours)
+            lower = max(lower, quick.lower_bound_s or 0.0)
     budget = min(HEURISTIC_MAX_S, HEURISTIC_SHARE * time_limit_s)
-    start = heuristic_tours(instance, budget, is_canceled, target_s=lower)
-    if initial_tours is not None and any(initial_tours) and _feasible(instance, initial_tours) and (
-            start is None or _mission(instance, initial_tours) < _mission(instance, start)):
-        start = initial_tours
+    candidates.append(heuristic_tours(instance, budget, is_canceled, target_s=lower))
+    start = min((tours for tours in candidates if tours is not None and any(tours)),
+                key=lambda tours: _mission(instance, tours), default=None)
     if start is not None:
         start = canonical_tours(instance, start)
         if on_progress is not None:
@@ -360,6 +371,18 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     if start is not None and objective == "minmax" and _mission(instance, start) < _mission(instance, tours):
         tours = start
     return _result(instance, tours, outcome.status, bound)
+
+
+def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float, mip_gap: float,
+                     is_canceled: Callable[[], bool], on_progress: ProgressHook | None) -> RoutingResult | None:
+    """The set partitioning of :mod:`.tour_partition` against the heuristic's first plan (its
+    construction and one descent, a few milliseconds), all within ``seconds``: small instances
+    are proven here before the heuristic's longer search would even end."""
+    first = heuristic_tours(instance, 0.0, is_canceled)
+    if first is None:
+        return None
+    return solve_by_partition(instance, canonical_tours(instance, first), solver_name,
+                              time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
 
 
 def _with_bound(instance: RoutingInstance, result: RoutingResult, lower: float) -> RoutingResult:

@@ -30,6 +30,7 @@ from itertools import pairwise
 import numpy as np
 import pulp
 
+from .errors import SolveCancelled
 from .graph import row_count
 from .milp import RoutingInstance, RoutingResult
 from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
@@ -135,12 +136,15 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
                        on_progress: ProgressHook | None = None) -> RoutingResult | None:
     """The min-max optimum of ``instance`` (or the ``known`` plan, proven optimal), or a plan
     and bound when the master stops at its time limit; None when the sets of rows that could
-    beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`)."""
+    beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`).
+    Raises :class:`.SolveCancelled` once ``is_canceled()`` turns true."""
     started = time.monotonic()
     ceiling = None if known is None else max(instance.land_time(k, tour) for k, tour in enumerate(known))
     try:
         tables = _tables(instance, ceiling, enumeration_deadline, is_canceled)
     except TooManyTours:
+        if is_canceled():
+            raise SolveCancelled() from None
         return None
     master = _Master(instance, tables)
     remaining = time_limit_s - (time.monotonic() - started)

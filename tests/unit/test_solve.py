@@ -306,8 +306,9 @@ class CancelLater:
 
 @pytest.mark.parametrize("solver", ["highs", "cbc"])
 def test_cancel_from_another_thread_stops_the_solver(solver):
-    rows = tuple(Row(i + 1, (0.0, 100.0 * i), (1600.0 - 90.0 * (i % 4), 100.0 * i), i + 1) for i in range(16))
-    fleet = Fleet.uniform(4, 15.0, 30 * MINUTE, 2, 5 * MINUTE)
+    # 30 rows and 6 UAVs: neither the set partitioning nor the MILP proves it in 0.5 s
+    rows = tuple(Row(i + 1, (0.0, 100.0 * i), (1600.0 - 90.0 * (i % 4), 100.0 * i), i + 1) for i in range(30))
+    fleet = Fleet.uniform(6, 15.0, 30 * MINUTE, 2, 5 * MINUTE)
     progress = CancelLater(0.5)
     progress.timer.start()
     started = time.monotonic()

@@ -12,6 +12,7 @@ from test_bounds import SMALL, best_tour, brute_force_optimum
 from test_heuristic import as_result, geometric, ragged, rectangle
 from test_milp_paper import check_as_plan
 from uavcoverage.plugin.core import strong_model, tour_partition
+from uavcoverage.plugin.core.errors import SolveCancelled
 from uavcoverage.plugin.core.fleet import Fleet
 from uavcoverage.plugin.core.graph import path_time
 from uavcoverage.plugin.core.heuristic import heuristic_tours
@@ -149,3 +150,17 @@ def test_cbc_reaches_the_same_optimum():
     result = tour_partition.solve_by_partition(instance, None, "cbc", float("inf"), 30.0, 0.0, never)
     assert result.status == "optimal"
     assert result.objective_s == pytest.approx(brute_force_optimum(instance), rel=1e-7)
+
+
+def test_a_cancel_while_listing_tours_stops_the_solve():
+    rows, base, fleet = SMALL["ragged, base inside"]
+    _, instance = geometric(rows, base, fleet)
+    asked = []
+
+    def canceled_on_second_question() -> bool:
+        asked.append(True)
+        return len(asked) > 1
+
+    with pytest.raises(SolveCancelled):
+        tour_partition.solve_by_partition(instance, None, "highs", float("inf"), 20.0, 0.0,
+                                          canceled_on_second_question)
