@@ -3,9 +3,11 @@
 A script, not a test: ``.venv/bin/python bench/run.py [--quick] [--time-limit S] [--only NAME…]``
 (``make bench`` / ``make bench-quick``). For every instance of bench/instances/ (see
 instances.py) it solves the routing problem of eqs. 5–16 (mission time V, eqs. 13–14 on, HiGHS,
-gap 0) three ways, one after the other, each with the same time limit:
+gap 0) three ways, one after the other, ours and the paper formulation with the same time limit
+(OR-Tools with the same one up to 20 s, the "5–20 s" of the target; --ortools-limit):
 
-- **ours**: :func:`solve_strong_model` (heuristic start, bounds, strong model), the solver
+- **ours**: :func:`solve_strong_model` (heuristic start, bounds, exact set partitioning over the
+  tours that could beat the heuristic plan where they can be listed, else the strong model), the solver
   behind ``FORMULATION=strong``, the plugin's default;
 - **paper**: :func:`solve_paper_model` with ``valid_inequalities=False``, eqs. 5–16 as the paper
   writes them, exactly what ``FORMULATION=paper`` runs (same MIP start from the block split);
@@ -212,15 +214,16 @@ def ortools(instance, limit) -> dict:
             "proof": None}
 
 
-def solve_all(paths, limit: float) -> list[dict]:
+def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
     records = []
     for path in paths:
         data, rows, base, fleet, times, instance = load(path)
         record = {"name": data["name"], "family": data["family"], "rows": len(rows), "uavs": fleet.size,
                   "operators": fleet.operators, "setup_min": fleet.setup_time_s / 60,
                   "battery_min": data["battery_s"] / 60}
-        for label, method in (("ours", ours), ("paper", paper), ("ortools", ortools)):
-            outcome = method(instance, limit)
+        for label, method, seconds in (("ours", ours, limit), ("paper", paper, limit),
+                                       ("ortools", ortools, ortools_limit)):
+            outcome = method(instance, seconds)
             mission, problems = check(rows, base, fleet, times, outcome["tours"], outcome["status"], outcome["bound"])
             outcome.pop("tours")
             outcome.update(mission=mission, problems=problems)
@@ -292,7 +295,7 @@ def targets(records: list[dict], limit: float) -> list[str]:
     return lines
 
 
-def report(records: list[dict], limit: float, quick: bool) -> str:
+def report(records: list[dict], limit: float, ortools_limit: float, quick: bool) -> str:
     from importlib.metadata import version
 
     import ortools
@@ -300,9 +303,10 @@ def report(records: list[dict], limit: float, quick: bool) -> str:
 
     header = (f"Run {datetime.datetime.now().isoformat(timespec='seconds')} on {platform.machine()} "
               f"({os.cpu_count()} cores), Python {platform.python_version()}, PuLP {pulp.__version__}, "
-              f"highspy {version('highspy')}, OR-Tools {ortools.__version__}. Time limit {limit:g} s per solver "
-              f"and instance; eqs. 13–14 on; HiGHS, gap 0. Produced by "
-              f"`bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring for the method.")
+              f"highspy {version('highspy')}, OR-Tools {ortools.__version__}. Time limit {limit:g} s per instance for "
+              f"ours and the paper formulation, {ortools_limit:g} s for OR-Tools; eqs. 13–14 on; HiGHS, gap 0. "
+              f"Produced by `bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring "
+              f"for the method.")
     legend = ("V = mission time (s) of the validated plan; LB = proven lower bound (s); times in s from the call: "
               "first plan / final plan / proof. Ratios: V ours ÷ V paper, V ours ÷ V OR-Tools, proof time paper ÷ "
               "ours.")
@@ -331,20 +335,23 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="only the instances marked quick")
     parser.add_argument("--time-limit", type=float, default=None, help="seconds per solver (20, quick 8)")
     parser.add_argument("--only", nargs="*", help="instance names to run")
+    parser.add_argument("--ortools-limit", type=float, default=None,
+                        help="seconds for OR-Tools (default: the time limit, at most 20 s, the target's 5–20 s)")
     args = parser.parse_args()
     limit = args.time_limit or (8.0 if args.quick else 20.0)
+    ortools_limit = args.ortools_limit or min(limit, 20.0)
     paths = sorted(INSTANCES.glob("*.json"), key=lambda p: (json.loads(p.read_text())["rows"].__len__(), p.name))
     if args.quick:
         paths = [p for p in paths if json.loads(p.read_text())["quick"]]
     if args.only:
         paths = [p for p in paths if p.stem in args.only]
-    records = solve_all(paths, limit)
+    records = solve_all(paths, limit, ortools_limit)
     target = REPO / "bench" / ("REPORT-quick.md" if args.quick else "REPORT.md")
     if not args.only:
-        target.write_text(report(records, limit, args.quick), encoding="utf-8")
+        target.write_text(report(records, limit, ortools_limit, args.quick), encoding="utf-8")
         print(f"wrote {target}", file=sys.stderr)
     else:
-        print(report(records, limit, args.quick))
+        print(report(records, limit, ortools_limit, args.quick))
 
 
 if __name__ == "__main__":

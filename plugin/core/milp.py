@@ -87,6 +87,11 @@ class RoutingInstance:
         """N = 2R + 1."""
         return int(np.shape(self.times)[1])
 
+    def same_times_as(self) -> list[int]:
+        """For each slot, the first slot with the same travel times (UAVs of one type)."""
+        times = np.asarray(self.times)
+        return [next(j for j in range(k + 1) if np.array_equal(times[j], times[k])) for k in range(self.slot_count)]
+
     def land_time(self, slot: int, tour: tuple[int, ...]) -> float:
         """T_k of eq. 6 for ``tour`` flown by ``slot``: setup delay plus flight; 0 if not launched."""
         if not tour:

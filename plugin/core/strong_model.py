@@ -61,7 +61,8 @@ QUICK_MAX_S = 1.0
 PARTITION_SHARE = 0.4
 """Share of the time limit, from the start of the solve, for listing the tours that could beat
 the heuristic plan (:mod:`.tour_partition`); past it the MILP below takes over."""
-HEURISTIC_MAX_S = 5.0
+HEURISTIC_MAX_S = 3.0
+"""The heuristic's local search ends by then, so that a plan is known within 5 s at any limit."""
 _TOLERANCE = 1e-9
 
 
@@ -328,7 +329,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     candidates = [initial_tours] if initial_tours is not None and _feasible(instance, initial_tours) else []
     if objective == "minmax":
         quick = _quick_partition(instance, solver_name, min(QUICK_SHARE * time_limit_s, QUICK_MAX_S), mip_gap,
-                                 is_canceled, on_progress)
+                                 lower, is_canceled, on_progress)
         if quick is not None and quick.status == OPTIMAL:
             return _with_bound(instance, quick, lower)
         if quick is not None and quick.tours:
@@ -373,7 +374,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     return _result(instance, tours, outcome.status, bound)
 
 
-def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float, mip_gap: float,
+def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float, mip_gap: float, lower: float,
                      is_canceled: Callable[[], bool], on_progress: ProgressHook | None) -> RoutingResult | None:
     """The set partitioning of :mod:`.tour_partition` against the heuristic's first plan (its
     construction and one descent, a few milliseconds), all within ``seconds``: small instances
@@ -381,7 +382,10 @@ def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float
     first = heuristic_tours(instance, 0.0, is_canceled)
     if first is None:
         return None
-    return solve_by_partition(instance, canonical_tours(instance, first), solver_name,
+    first = canonical_tours(instance, first)
+    if on_progress is not None:
+        on_progress(_mission(instance, first), lower)
+    return solve_by_partition(instance, first, solver_name,
                               time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
 
 

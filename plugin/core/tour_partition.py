@@ -45,33 +45,42 @@ _STRICT = 1e-9
 class _Column:
     slot: int
     mask: int
+    """Bit r set: the column flies 0-based row r."""
     flight: float
+    tour: tuple[int, ...] | None = None
+    """Its node tour when known (else the quickest tour over its rows is rebuilt)."""
+
+
+def _caps(instance: RoutingInstance, ceiling: float | None) -> list[float]:
+    """Per slot, the most it may fly in a plan better than ``ceiling`` (eqs. 6–8)."""
+    return [float(instance.batteries[k]) if ceiling is None else
+            min(float(instance.batteries[k]), ceiling * (1 - _STRICT) - float(instance.setup_delays[k]))
+            for k in range(instance.slot_count)]
 
 
 def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
-            is_canceled: Callable[[], bool]) -> list[TourTable]:
-    """One table per slot: the sets it may fly in a plan better than ``ceiling`` (computed once for
+            is_canceled: Callable[[], bool]) -> list[list[_Column]]:
+    """Per slot, every set of rows it may fly in a plan better than ``ceiling`` (listed once for
     slots with the same times), without sets so small that the other slots, flying their largest
     sets, could not cover the rest."""
     rows = row_count(instance.node_count)
     times = np.asarray(instance.times, dtype=float)
-    caps = [float(instance.batteries[k]) if ceiling is None else
-            min(float(instance.batteries[k]), ceiling * (1 - _STRICT) - float(instance.setup_delays[k]))
-            for k in range(instance.slot_count)]
+    caps = _caps(instance, ceiling)
+    leader = instance.same_times_as()
 
     def stop() -> bool:
         return is_canceled() or time.monotonic() > deadline
 
-    tables: list[TourTable] = []
-    for k in range(instance.slot_count):
-        shared = next((tables[j] for j in range(k) if np.array_equal(times[j], times[k]) and caps[j] >= caps[k]),
-                      None)
-        if shared is None:
-            shared = tour_table(times[k], rows, instance.avoid_diagonals, caps[k], MAX_TABLE_STATES, stop)
-        tables.append(shared)
-    tables = [t.within(cap) for t, cap in zip(tables, caps)]
+    listed: dict[int, TourTable] = {}
+    for k in range(instance.slot_count):                  # the leader's cap is the largest of its slots
+        if leader[k] not in listed:
+            cap = max(c for j, c in enumerate(caps) if leader[j] == leader[k])
+            listed[leader[k]] = tour_table(times[k], rows, instance.avoid_diagonals, cap, MAX_TABLE_STATES, stop)
+    tables = [listed[leader[k]].within(cap) for k, cap in enumerate(caps)]
     most = [int(t.sizes().max(initial=0)) for t in tables]
-    return [t.at_least(rows - (sum(most) - most[k])) for k, t in enumerate(tables)]
+    tables = [t.at_least(rows - (sum(most) - most[k])) for k, t in enumerate(tables)]
+    return [[_Column(k, mask, flight) for mask, flight in zip(t.masks.tolist(), t.flights.tolist())]
+            for k, t in enumerate(tables)]
 
 
 def _same_batch(instance: RoutingInstance, a: int, b: int) -> bool:
@@ -84,20 +93,20 @@ def _lowest_row(mask: int) -> int:
 
 
 class _Master:
-    def __init__(self, instance: RoutingInstance, tables: list[TourTable]):
+    def __init__(self, instance: RoutingInstance, columns: list[list[_Column]]):
         rows, slots = row_count(instance.node_count), instance.slot_count
         problem = pulp.LpProblem("coverage_partition", pulp.LpMinimize)
         longest = pulp.LpVariable("V", lowBound=0)
         problem += longest
         chosen: list[dict[pulp.LpVariable, _Column]] = []
         covering: list[list[pulp.LpVariable]] = [[] for _ in range(rows)]
-        for k, table in enumerate(tables):
+        for k, own_columns in enumerate(columns):
             own = {}
-            for index, (mask, flight) in enumerate(zip(table.masks.tolist(), table.flights.tolist())):
+            for index, column in enumerate(own_columns):
                 var = pulp.LpVariable(f"t_{k}_{index}", cat=pulp.LpBinary)
-                own[var] = _Column(k, mask, flight)
+                own[var] = column
                 for r in range(rows):
-                    if mask >> r & 1:
+                    if column.mask >> r & 1:
                         covering[r].append(var)
             chosen.append(own)
         launched = [pulp.lpSum(list(own)) for own in chosen]
@@ -117,17 +126,42 @@ class _Master:
                 problem += low_b >= low_a + 1 - rows * (1 - launched[b]), f"batch_order_{a}"
         self.problem, self.chosen, self.longest = problem, chosen, longest
 
-    def columns(self) -> list[_Column]:
-        return [column for own in self.chosen for var, column in own.items() if (var.varValue or 0) > 0.5]
+    def tours(self, instance: RoutingInstance) -> tuple[tuple[int, ...], ...]:
+        """One tour per slot from the chosen columns, () for slots not launched."""
+        rows = row_count(instance.node_count)
+        by_slot = {c.slot: c for own in self.chosen for var, c in own.items() if (var.varValue or 0) > 0.5}
+        return tuple(
+            () if k not in by_slot else by_slot[k].tour or quickest_tour(
+                instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1], instance.avoid_diagonals)
+            for k in range(instance.slot_count))
 
 
-def _tours(instance: RoutingInstance, columns: list[_Column]) -> tuple[tuple[int, ...], ...]:
-    by_slot = {column.slot: column for column in columns}
-    rows = row_count(instance.node_count)
-    return tuple(
-        quickest_tour(instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1],
-                      instance.avoid_diagonals) if k in by_slot else ()
-        for k in range(instance.slot_count))
+def _solve_master(instance: RoutingInstance, columns: list[list[_Column]], known, ceiling: float | None,
+                  solver_name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool],
+                  on_progress: ProgressHook | None) -> RoutingResult:
+    """The master over ``columns``: a better plan than ``known`` (mission time ``ceiling``), or
+    ``known`` when the master is infeasible; its bound holds for plans made of these columns."""
+    master = _Master(instance, columns)
+    solver = make_solver(solver_name, max(time_limit_s, 0.05), mip_gap, is_canceled, on_progress, presolve=False)
+    outcome = solve(master.problem, solver)
+    if outcome.status == INFEASIBLE:
+        if known is None:
+            return RoutingResult((), None, None, INFEASIBLE, None)
+        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
+    if outcome.status == NO_SOLUTION:
+        if known is None:
+            return RoutingResult((), None, None, NO_SOLUTION, None)
+        bound = None if outcome.bound is None else min(outcome.bound, ceiling)
+        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
+    tours = master.tours(instance)
+    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+    bound = mission if outcome.status == OPTIMAL else min(outcome.bound if outcome.bound is not None else 0.0, mission)
+    gap = (mission - bound) / mission if mission > 0 else 0.0
+    return RoutingResult(tours, mission, bound, outcome.status, gap)
+
+
+def _mission(instance: RoutingInstance, tours) -> float | None:
+    return None if tours is None else max(instance.land_time(k, tour) for k, tour in enumerate(tours))
 
 
 def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], ...] | None, solver_name: str,
@@ -139,28 +173,12 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`).
     Raises :class:`.SolveCancelled` once ``is_canceled()`` turns true."""
     started = time.monotonic()
-    ceiling = None if known is None else max(instance.land_time(k, tour) for k, tour in enumerate(known))
+    ceiling = _mission(instance, known)
     try:
-        tables = _tables(instance, ceiling, enumeration_deadline, is_canceled)
+        columns = _tables(instance, ceiling, enumeration_deadline, is_canceled)
     except TooManyTours:
         if is_canceled():
             raise SolveCancelled() from None
         return None
-    master = _Master(instance, tables)
-    remaining = time_limit_s - (time.monotonic() - started)
-    outcome = solve(master.problem, make_solver(solver_name, max(remaining, 0.05), mip_gap, is_canceled, on_progress,
-                                                    presolve=False))
-    if outcome.status == INFEASIBLE:
-        if known is None:
-            return RoutingResult((), None, None, INFEASIBLE, None)
-        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
-    if outcome.status == NO_SOLUTION:
-        if known is None:
-            return RoutingResult((), None, None, NO_SOLUTION, None)
-        bound = None if outcome.bound is None else min(outcome.bound, ceiling)
-        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
-    tours = _tours(instance, master.columns())
-    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-    bound = mission if outcome.status == OPTIMAL else min(outcome.bound if outcome.bound is not None else 0.0, mission)
-    gap = (mission - bound) / mission if mission > 0 else 0.0
-    return RoutingResult(tours, mission, bound, outcome.status, gap)
+    return _solve_master(instance, columns, known, ceiling, solver_name, time_limit_s - (time.monotonic() - started),
+                         mip_gap, is_canceled, on_progress)
