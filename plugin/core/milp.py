@@ -87,6 +87,15 @@ class RoutingInstance:
         """N = 2R + 1."""
         return int(np.shape(self.times)[1])
 
+    def restricted(self, slots: list[int], positions: list[int],
+                   uav_count: int | None = None) -> tuple[RoutingInstance, list[int]]:
+        """The instance of these UAV slots and the rows at these 1-based positions only, and the
+        node of this instance behind each of its nodes (base first, then each row's start, end)."""
+        nodes = [BASE_NODE] + [node for p in positions for node in (start_node(p), end_node(p))]
+        times = np.asarray(self.times)[np.ix_(slots, nodes, nodes)]
+        return RoutingInstance(times, np.asarray(self.setup_delays)[slots], np.asarray(self.batteries)[slots],
+                               self.avoid_diagonals, uav_count, self.enforce_row_traversal), nodes
+
     def same_times_as(self) -> list[int]:
         """For each slot, the first slot with the same travel times (UAVs of one type)."""
         times = np.asarray(self.times)

@@ -232,9 +232,8 @@ class _Problem:
         Tours (of ``start`` and of the result) are in the full numbering: slot k's tour at
         index k of the result, () for slots not launched or not in ``slots``.
         """
-        nodes = [BASE_NODE] + [node for p in positions for node in (start_node(p), end_node(p))]
-        instance = RoutingInstance(self.times[np.ix_(slots, nodes, nodes)], self.delays[slots],
-                                   self.batteries[slots], self.options.avoid_diagonals, uav_count)
+        whole = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals)
+        instance, nodes = whole.restricted(slots, positions, uav_count)
         initial = None
         if start is not None:
             local = {node: index for index, node in enumerate(nodes)}

@@ -31,7 +31,8 @@ only on a launched UAV; z_{k+1} ≤ z_k and z_1 = 1 (UAV k is the k-th launched,
 heuristic plan already meets the bound it is returned as proven optimal without a solve. With
 the min-max objective it first tries the exact set partitioning of :mod:`.tour_partition`
 over every tour that could beat the heuristic plan; only when those tours are too many to
-list within :data:`PARTITION_SHARE` of the time limit does the MILP below run.
+list within :data:`PARTITION_SHARE` of the time limit are the latest UAV's regions re-solved
+exactly (:mod:`.region_search`) and, for instances small enough, the MILP below run.
 Instances whose leg count exceeds :data:`MAX_LEGS` are not handed to the MILP (building and
 solving them would not finish in a useful time): they get the heuristic plan and its gap.
 """
@@ -49,6 +50,7 @@ from .bounds import count_bounds, least_flights
 from .graph import BASE_NODE, end_node, path_time, row_count, start_node
 from .heuristic import heuristic_tours
 from .milp import DEFAULT_RHO, OBJECTIVES, RoutingInstance, RoutingResult, bound_on_mission_time
+from .region_search import improve_regions
 from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
 from .tour_partition import solve_by_partition
 
@@ -59,8 +61,12 @@ QUICK_SHARE = 0.02
 QUICK_MAX_S = 1.0
 """Time for a first set-partitioning attempt against the heuristic's first plan."""
 PARTITION_SHARE = 0.4
-"""Share of the time limit, from the start of the solve, for listing the tours that could beat
-the heuristic plan (:mod:`.tour_partition`); past it the MILP below takes over."""
+PARTITION_MAX_S = 5.0
+"""Time (share of the limit, at most seconds) for listing the tours that could beat the
+heuristic plan (:mod:`.tour_partition`); a listing that needs more grows beyond memory anyway."""
+REGION_SHARE = 0.5
+"""Share of the time left for re-solving the latest UAV's region (:mod:`.region_search`) when
+the listing gave up; the MILP, if the instance is small enough for it, gets the rest."""
 HEURISTIC_MAX_S = 3.0
 """The heuristic's local search ends by then, so that a plan is known within 5 s at any limit."""
 _TOLERANCE = 1e-9
@@ -346,10 +352,16 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
         if objective == "minmax" and _mission(instance, start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
             return _result(instance, start, OPTIMAL, lower)
     if objective == "minmax":
-        exact = solve_by_partition(instance, start, solver_name, started + PARTITION_SHARE * time_limit_s,
+        listing = min(PARTITION_SHARE * time_limit_s, PARTITION_MAX_S)
+        exact = solve_by_partition(instance, start, solver_name, time.monotonic() + listing,
                                    time_limit_s - (time.monotonic() - started), mip_gap, is_canceled, on_progress)
         if exact is not None:
             return _with_bound(instance, exact, lower)
+        if start is not None:
+            hear = None if on_progress is None else (lambda best: on_progress(best, lower))
+            remaining = time_limit_s - (time.monotonic() - started)
+            start = canonical_tours(instance, improve_regions(
+                instance, start, solver_name, time.monotonic() + REGION_SHARE * remaining, is_canceled, hear))
     remaining = time_limit_s - (time.monotonic() - started)
     if leg_count(instance) > MAX_LEGS or remaining <= 0.05:
         if start is None:
