@@ -720,8 +720,8 @@
       <translation>O modo Iterativo fixa a rota mais longa, remove o VANT dela e suas faixas e resolve de novo para o restante, de modo que nenhum VANT faça desvios inúteis (§3.2). Os objetivos ponderados são a primeira estratégia do artigo.</translation>
     </message>
     <message>
-      <source>Strong starts from a fast constructive plan improved by local search, proves a lower bound from the setup and work structure and solves a model where each row is one cluster with a direction choice; it never returns a plan worse than its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves only small missions.</source>
-      <translation>O modo Forte parte de um plano construtivo rápido, melhorado por busca local, comprova um limite inferior a partir da estrutura de preparação e de trabalho e resolve um modelo em que cada faixa é um cluster com escolha de sentido; ele nunca retorna um plano pior que o seu plano rápido. O modo Artigo resolve o modelo de roteamento exatamente como Avellar et al. o escrevem, o que só comprova a otimalidade de missões pequenas.</translation>
+      <source>Strong starts from a fast constructive plan improved by local search and a lower bound from the setup and work structure, then lists every set of rows a UAV could fly in a better plan, each with its quickest tour, and picks one set per UAV: that proves the optimum. When the sets are too many (large surveys) it re-solves the latest UAV's rows with its neighbours' and solves a model where each row is one cluster with a direction choice. It never returns a plan worse than its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves only small missions.</source>
+      <translation>O modo Forte parte de um plano construtivo rápido, melhorado por busca local, e de um limite inferior a partir da estrutura de preparação e de trabalho; em seguida lista todo conjunto de faixas que um VANT poderia voar num plano melhor, cada um com seu percurso mais rápido, e escolhe um conjunto por VANT: isso comprova o ótimo. Quando os conjuntos são numerosos demais (levantamentos grandes), ele resolve de novo as faixas do VANT que pousa por último junto com as dos vizinhos e resolve um modelo em que cada faixa é um cluster com escolha de sentido. Ele nunca retorna um plano pior que o seu plano rápido. O modo Artigo resolve o modelo de roteamento exatamente como Avellar et al. o escrevem, o que só comprova a otimalidade de missões pequenas.</translation>
     </message>
     <message>
       <source>HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP.</source>
@@ -804,8 +804,8 @@
       <translation>Ponderado: tempo de missão + ρ·(tempo médio por VANT)</translation>
     </message>
     <message>
-      <source>Strong: fast plan, proven bounds, rows as clusters (default)</source>
-      <translation>Forte: plano rápido, limites comprovados, faixas como clusters (padrão)</translation>
+      <source>Strong: fast plan, exact set partitioning, proven bounds (default)</source>
+      <translation>Forte: plano rápido, particionamento exato em conjuntos, limites comprovados (padrão)</translation>
     </message>
     <message>
       <source>Paper: eqs. 5–16 exactly as published</source>

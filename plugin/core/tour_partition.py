@@ -47,8 +47,6 @@ class _Column:
     mask: int
     """Bit r set: the column flies 0-based row r."""
     flight: float
-    tour: tuple[int, ...] | None = None
-    """Its node tour when known (else the quickest tour over its rows is rebuilt)."""
 
 
 def _caps(instance: RoutingInstance, ceiling: float | None) -> list[float]:
@@ -131,33 +129,9 @@ class _Master:
         rows = row_count(instance.node_count)
         by_slot = {c.slot: c for own in self.chosen for var, c in own.items() if (var.varValue or 0) > 0.5}
         return tuple(
-            () if k not in by_slot else by_slot[k].tour or quickest_tour(
+            () if k not in by_slot else quickest_tour(
                 instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1], instance.avoid_diagonals)
             for k in range(instance.slot_count))
-
-
-def _solve_master(instance: RoutingInstance, columns: list[list[_Column]], known, ceiling: float | None,
-                  solver_name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool],
-                  on_progress: ProgressHook | None) -> RoutingResult:
-    """The master over ``columns``: a better plan than ``known`` (mission time ``ceiling``), or
-    ``known`` when the master is infeasible; its bound holds for plans made of these columns."""
-    master = _Master(instance, columns)
-    solver = make_solver(solver_name, max(time_limit_s, 0.05), mip_gap, is_canceled, on_progress, presolve=False)
-    outcome = solve(master.problem, solver)
-    if outcome.status == INFEASIBLE:
-        if known is None:
-            return RoutingResult((), None, None, INFEASIBLE, None)
-        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
-    if outcome.status == NO_SOLUTION:
-        if known is None:
-            return RoutingResult((), None, None, NO_SOLUTION, None)
-        bound = None if outcome.bound is None else min(outcome.bound, ceiling)
-        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
-    tours = master.tours(instance)
-    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-    bound = mission if outcome.status == OPTIMAL else min(outcome.bound if outcome.bound is not None else 0.0, mission)
-    gap = (mission - bound) / mission if mission > 0 else 0.0
-    return RoutingResult(tours, mission, bound, outcome.status, gap)
 
 
 def _mission(instance: RoutingInstance, tours) -> float | None:
@@ -180,5 +154,21 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
         if is_canceled():
             raise SolveCancelled() from None
         return None
-    return _solve_master(instance, columns, known, ceiling, solver_name, time_limit_s - (time.monotonic() - started),
-                         mip_gap, is_canceled, on_progress)
+    master = _Master(instance, columns)
+    remaining = max(time_limit_s - (time.monotonic() - started), 0.05)
+    outcome = solve(master.problem, make_solver(solver_name, remaining, mip_gap, is_canceled, on_progress,
+                                                presolve=False))
+    if outcome.status in (INFEASIBLE, NO_SOLUTION) and known is None:
+        return RoutingResult((), None, None, outcome.status, None)
+    if outcome.status == INFEASIBLE:                      # nothing beats the known plan
+        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
+    if outcome.status == NO_SOLUTION:
+        bound = None if outcome.bound is None else min(outcome.bound, ceiling)
+        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
+    tours = master.tours(instance)
+    mission = _mission(instance, tours)
+    if outcome.bound is not None:
+        bound = min(outcome.bound, mission)
+    else:
+        bound = mission if outcome.status == OPTIMAL else 0.0
+    return RoutingResult(tours, mission, bound, outcome.status, (mission - bound) / mission if mission > 0 else 0.0)

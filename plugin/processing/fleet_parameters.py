@@ -47,12 +47,15 @@ def add_fleet_parameters(alg) -> None:
             tr("Iterative fixes the longest route, removes its UAV and rows and solves again for the rest, so no UAV "
                "flies useless detours (§3.2). The weighted objectives are the paper's first strategy."))
     alg.add(QgsProcessingParameterEnum("FORMULATION", tr("MILP formulation"), [
-        tr("Strong: fast plan, proven bounds, rows as clusters (default)"),
+        tr("Strong: fast plan, exact set partitioning, proven bounds (default)"),
         tr("Paper: eqs. 5–16 exactly as published")], defaultValue=0),
-            tr("Strong starts from a fast constructive plan improved by local search, proves a lower bound "
-               "from the setup and work structure and solves a model where each row is one cluster with a "
-               "direction choice; it never returns a plan worse than its fast one. Paper solves the routing "
-               "model exactly as Avellar et al. write it, which proves only small missions."), advanced=True)
+            tr("Strong starts from a fast constructive plan improved by local search and a lower bound from the "
+               "setup and work structure, then lists every set of rows a UAV could fly in a better plan, each "
+               "with its quickest tour, and picks one set per UAV: that proves the optimum. When the sets are "
+               "too many (large surveys) it re-solves the latest UAV's rows with its neighbours' and solves a "
+               "model where each row is one cluster with a direction choice. It never returns a plan worse than "
+               "its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves "
+               "only small missions."), advanced=True)
     alg.add(QgsProcessingParameterEnum("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], defaultValue=0),
             tr("HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP."), advanced=True)
     alg.add(QgsProcessingParameterNumber("TIME_LIMIT", tr("Solver time limit (s)"), NUMBER_DOUBLE, 60.0,
