@@ -167,8 +167,9 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
         return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
     tours = master.tours(instance)
     mission = _mission(instance, tours)
-    if outcome.bound is not None:
-        bound = min(outcome.bound, mission)
+    if outcome.status == OPTIMAL:                         # proven within mip_gap (and HiGHS's own tolerances)
+        bound = max(outcome.bound if outcome.bound is not None else mission, mission * (1 - mip_gap))
     else:
-        bound = mission if outcome.status == OPTIMAL else 0.0
+        bound = outcome.bound if outcome.bound is not None else 0.0
+    bound = min(bound, mission)
     return RoutingResult(tours, mission, bound, outcome.status, (mission - bound) / mission if mission > 0 else 0.0)

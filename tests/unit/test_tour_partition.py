@@ -164,3 +164,12 @@ def test_a_cancel_while_listing_tours_stops_the_solve():
     with pytest.raises(SolveCancelled):
         tour_partition.solve_by_partition(instance, None, "highs", float("inf"), 20.0, 0.0,
                                           canceled_on_second_question)
+
+
+def test_an_accepted_gap_gives_a_bound_that_still_holds():
+    rows, base, fleet = SMALL["ragged, 3 UAVs"]
+    _, instance = geometric(rows, base, fleet)
+    result = tour_partition.solve_by_partition(instance, None, "highs", float("inf"), 20.0, 0.05, never)
+    optimum = brute_force_optimum(instance)
+    assert result.status == "optimal" and result.gap <= 0.05 + 1e-12
+    assert result.lower_bound_s <= optimum * (1 + 1e-9) <= result.objective_s * (1 + 1e-9)
