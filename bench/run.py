@@ -16,7 +16,8 @@ gap 0) three ways, one after the other, ours and the paper formulation with the 
   span, guided local search for the whole limit (bench-only dependency, bench/requirements.txt).
 
 This is the first solve of ``plan_mission`` (its V and its proof); the balancing rounds that
-follow only shorten the other routes. Every plan is built into a MissionPlan and checked by the
+follow only shorten the other routes. Each solve runs in a child process, killed 30 s past its limit
+(reported "killed", no plan). Every plan is built into a MissionPlan and checked by the
 independent validator. Times are wall-clock from the call: first plan and final plan from the
 solvers' incumbent callbacks, proof when the solve ends proven. Writes bench/REPORT.md (or
 bench/REPORT-quick.md with --quick).
@@ -26,6 +27,7 @@ from __future__ import annotations
 import argparse
 import datetime
 import json
+import multiprocessing
 import os
 import platform
 import runpy
@@ -45,11 +47,13 @@ from uavcoverage.plugin.core.graph import EuclideanTransit, end_node, node_point
 from uavcoverage.plugin.core.milp import RoutingInstance, solve_paper_model
 from uavcoverage.plugin.core.plan import BASE
 from uavcoverage.plugin.core.rows import Row
+from uavcoverage.plugin.core.solvers import silence_highs_banner
 from uavcoverage.plugin.core.strong_model import solve_strong_model
 from uavcoverage.plugin.core.validate import validate_plan
 
 INSTANCES = REPO / "bench" / "instances"
 FIVE_S = 5.0
+OVERRUN_S = 30.0
 TOLERANCE = 1e-6
 
 
@@ -214,6 +218,26 @@ def ortools(instance, limit) -> dict:
             "proof": None}
 
 
+def isolated(method, instance, limit: float) -> dict:
+    """``method(instance, limit)`` in a child process, killed :data:`OVERRUN_S` after the limit
+    (HiGHS 1.16 has been seen to run on for many minutes past its time limit, callbacks silent)."""
+    context = multiprocessing.get_context("fork")
+    receive, send = context.Pipe(duplex=False)
+    child = context.Process(target=lambda: send.send(method(instance, limit)), daemon=True)
+    started = time.monotonic()
+    child.start()
+    ready = receive.poll(limit + OVERRUN_S)
+    outcome = receive.recv() if ready else None
+    child.join(1.0)
+    if child.is_alive():
+        child.kill()
+        child.join()
+    if outcome is not None:
+        return outcome
+    return {"tours": (), "status": "killed", "bound": None, "gap": None, "elapsed": time.monotonic() - started,
+            "first": None, "five": None, "final": None, "proof": None}
+
+
 def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
     records = []
     for path in paths:
@@ -223,7 +247,7 @@ def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
                   "battery_min": data["battery_s"] / 60}
         for label, method, seconds in (("ours", ours, limit), ("paper", paper, limit),
                                        ("ortools", ortools, ortools_limit)):
-            outcome = method(instance, seconds)
+            outcome = isolated(method, instance, seconds)
             mission, problems = check(rows, base, fleet, times, outcome["tours"], outcome["status"], outcome["bound"])
             outcome.pop("tours")
             outcome.update(mission=mission, problems=problems)
@@ -345,6 +369,7 @@ def main() -> None:
         paths = [p for p in paths if json.loads(p.read_text())["quick"]]
     if args.only:
         paths = [p for p in paths if p.stem in args.only]
+    silence_highs_banner()  # once, before the solves fork: the plugin pays it once per QGIS session, not per solve
     records = solve_all(paths, limit, ortools_limit)
     target = REPO / "bench" / ("REPORT-quick.md" if args.quick else "REPORT.md")
     if not args.only:
