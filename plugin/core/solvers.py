@@ -8,6 +8,9 @@ Facts this module relies on (pulp 3.3.2, highspy 1.16):
 - HiGHS runs in this process and releases the GIL while it solves; its interrupt callbacks
   (simplex, IPM, MIP) stop it once ``is_canceled()`` turns true, or a second after its time
   limit (HiGHS 1.16 overran a 20 s limit by minutes on a 16-row, one-UAV paper model).
+- HiGHS 1.16 can hang for good, no callback firing, right after "Restarting search from the
+  root node" (the 16-row, one-UAV paper model at a 60 s limit: log silent from 14 s on, still
+  running after 12 minutes; with restarts off it stopped at 60 s). Restarts are off for every solve.
 - CBC runs as a child process that pulp starts and waits for, with no hook to stop it.
   Inside pulp's CBC wrapper the ``subprocess`` module is replaced, once, by a stand-in that
   hands the started process to the solve running in the same thread; a watcher thread then
@@ -136,6 +139,7 @@ class _CancellableHighs(pulp.HiGHS):
 
     def callSolver(self, lp):
         model = lp.solverModel
+        model.setOptionValue("mip_allow_restart", False)   # see the module docstring
 
         deadline = time.monotonic() + self.timeLimit + _OVERRUN_S
 

@@ -8,6 +8,7 @@ import threading
 import time
 from pathlib import Path
 
+import highspy
 import numpy as np
 import pulp
 import pytest
@@ -59,6 +60,13 @@ def test_an_optimum_is_optimal_with_its_bound(name):
     assert outcome.status == "optimal"
     assert (x.varValue, y.varValue) == (2, 2)
     assert outcome.bound == pytest.approx(6.0)
+
+
+def test_highs_never_restarts_its_search():
+    # HiGHS 1.16 hung for good, callbacks silent, after a restart (see plugin/core/solvers.py)
+    problem, _, _ = small_problem()
+    solvers.solve(problem, solvers.make_solver("highs", 10.0, 0.0, never))
+    assert problem.solverModel.getOptionValue("mip_allow_restart") == (highspy.HighsStatus.kOk, False)
 
 
 @pytest.mark.parametrize("name", SOLVER_NAMES)
