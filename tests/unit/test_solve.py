@@ -8,6 +8,7 @@ from math import ceil, hypot
 
 import numpy as np
 import pytest
+from recording import RecordingProgress
 from row_shapes import triangle
 from uavcoverage.plugin.core import solve as solve_module
 from uavcoverage.plugin.core.errors import (
@@ -180,17 +181,7 @@ def test_a_mixed_fleet_launches_in_table_order():
 
 
 def test_progress_is_reported_in_order_and_ends_complete():
-    class Recorder:
-        def __init__(self):
-            self.fractions = []
-
-        def is_canceled(self):
-            return False
-
-        def report(self, fraction, message=""):
-            self.fractions.append(fraction)
-
-    recorder = Recorder()
+    recorder = RecordingProgress()
     plan = plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(time_limit_s=20), recorder,
                         times=example_times())
     assert plan.uavs_used == 2

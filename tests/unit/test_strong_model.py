@@ -8,6 +8,7 @@ from math import inf
 
 import numpy as np
 import pytest
+from recording import RecordingProgress
 from test_bounds import SMALL, brute_force_optimum
 from test_heuristic import as_result, geometric, ragged, rectangle
 from test_milp_paper import check_as_plan
@@ -193,19 +194,9 @@ def test_plan_mission_returns_the_heuristic_plan_when_the_milp_finds_nothing(mon
 def test_progress_follows_the_bound_and_the_best_plan():
     rows, base, fleet, *_ = unproven_instance()
 
-    class Recorder:
-        def __init__(self):
-            self.seen = []
-
-        def is_canceled(self):
-            return False
-
-        def report(self, fraction, message=""):
-            self.seen.append((fraction, message))
-
-    recorder = Recorder()
+    recorder = RecordingProgress()
     plan = plan_mission(rows, base, fleet, SolveOptions(balancing="none", time_limit_s=20), recorder)
-    fractions = [fraction for fraction, _ in recorder.seen]
+    fractions = recorder.fractions
     assert fractions == sorted(fractions) and fractions[-1] == 1.0
     assert any(message.startswith("Best plan") for _, message in recorder.seen)
     assert plan.status == "optimal" and np.isclose(plan.gap, 0.0, atol=1e-6)
