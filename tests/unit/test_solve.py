@@ -305,7 +305,7 @@ def test_cancel_from_another_thread_stops_the_solver(solver):
     started = time.monotonic()
     with pytest.raises(SolveCancelled):
         plan_mission(rows, (-200.0, 800.0), fleet, SolveOptions(solver=solver, time_limit_s=120), progress)
-    assert time.monotonic() - started < 20          # far below the 120 s limit: the cancel stopped it
+    assert time.monotonic() - started < 5           # cancelled at 0.5 s, limit 120 s: stopped within seconds
     assert child_cbc_processes() == []
 
 
