@@ -107,6 +107,11 @@ class RoutingInstance:
             return 0.0
         return float(self.setup_delays[slot]) + path_time(np.asarray(self.times[slot]), tour)
 
+    def mission_time(self, tours) -> float:
+        """V of eq. 5: the latest landing of one tour per slot (a sequence, or a dict by slot)."""
+        items = tours.items() if isinstance(tours, dict) else enumerate(tours)
+        return max(self.land_time(k, tour) for k, tour in items)
+
 
 @dataclass(frozen=True)
 class RoutingResult:
@@ -228,7 +233,7 @@ class _Model:
                     self.order[b].setInitialValue(position)
         used = sum(1 for tour in tours if tour)
         self.launched.setInitialValue(used)
-        mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+        mission = instance.mission_time(tours)
         self.longest.setInitialValue(max(mission, self.count_bounds[used - 1]))
 
     def tours(self) -> tuple[tuple[int, ...], ...] | None:
@@ -374,7 +379,7 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
     if tours is None:
         status = outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION
         return RoutingResult((), None, None, status, None)
-    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
+    mission = instance.mission_time(tours)
     bound = bound_on_mission_time(outcome.bound, objective, rho, instance)
     if bound is None:
         return RoutingResult(tours, mission, None, outcome.status, None)

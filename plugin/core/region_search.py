@@ -71,10 +71,6 @@ def _resolve(instance: RoutingInstance, tours, slots: tuple[int, ...], solver_na
     return {k: tuple(nodes[i] for i in tour) for k, tour in zip(slots, found.tours)}
 
 
-def _landing(instance: RoutingInstance, tours, slots) -> float:
-    return max(instance.land_time(k, tours[k]) for k in slots)
-
-
 def improve_regions(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...], solver_name: str,
                     deadline: float, is_canceled: Callable[[], bool],
                     on_progress: Callable[[float], None] | None = None) -> tuple[tuple[int, ...], ...]:
@@ -90,11 +86,11 @@ def improve_regions(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...
             if seconds <= 0 or is_canceled():
                 break
             better = _resolve(instance, current, slots, solver_name, seconds, is_canceled)
-            if better is not None and _landing(instance, better, slots) < latest * (1 - _EPS):
+            if better is not None and instance.mission_time(better) < latest * (1 - _EPS):
                 for k, tour in better.items():
                     current[k] = tour
                 if on_progress is not None:
-                    on_progress(max(instance.land_time(k, tour) for k, tour in enumerate(current)))
+                    on_progress(instance.mission_time(current))
                 break
         else:
             break

@@ -258,7 +258,7 @@ class _StrongModel:
             for (r, o), (q, p) in pairwise(passes):
                 self.x[k, r, o, q, p].setInitialValue(1)
         used = sum(1 for tour in tours if tour)
-        mission = max(self.instance.land_time(k, tour) for k, tour in enumerate(tours))
+        mission = self.instance.mission_time(tours)
         self.longest.setInitialValue(max(mission, self.bounds[used - 1]))
 
     @staticmethod
@@ -297,12 +297,8 @@ class _StrongModel:
         return tuple(tours) if visited == list(range(1, self.instance.node_count)) else None
 
 
-def _mission(instance: RoutingInstance, tours) -> float:
-    return max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-
-
 def _result(instance: RoutingInstance, tours, status: str, bound: float | None) -> RoutingResult:
-    mission = _mission(instance, tours)
+    mission = instance.mission_time(tours)
     if bound is None or not isfinite(bound):
         return RoutingResult(tours, mission, None, status, None)
     bound = min(bound, mission)
@@ -344,12 +340,12 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     budget = min(HEURISTIC_MAX_S, HEURISTIC_SHARE * time_limit_s)
     candidates.append(heuristic_tours(instance, budget, is_canceled, target_s=lower))
     start = min((tours for tours in candidates if tours is not None and any(tours)),
-                key=lambda tours: _mission(instance, tours), default=None)
+                key=instance.mission_time, default=None)
     if start is not None:
         start = canonical_tours(instance, start)
         if on_progress is not None:
-            on_progress(_mission(instance, start), lower)
-        if objective == "minmax" and _mission(instance, start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
+            on_progress(instance.mission_time(start), lower)
+        if objective == "minmax" and instance.mission_time(start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
             return _result(instance, start, OPTIMAL, lower)
     if objective == "minmax":
         listing = min(PARTITION_SHARE * time_limit_s, PARTITION_MAX_S)
@@ -368,7 +364,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
             return RoutingResult((), None, None, NO_SOLUTION, None)
         return _result(instance, start, TIME_LIMIT, lower)
     solver.timeLimit = remaining
-    ceiling = _mission(instance, start) if start is not None and objective == "minmax" else None
+    ceiling = instance.mission_time(start) if start is not None and objective == "minmax" else None
     model = _StrongModel(instance, objective, rho, bounds, ceiling)
     if start is not None:
         model.set_start(start)
@@ -381,7 +377,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
                              None)
     solved = bound_on_mission_time(outcome.bound, objective, rho, instance)
     bound = lower if solved is None else max(lower, solved)
-    if start is not None and objective == "minmax" and _mission(instance, start) < _mission(instance, tours):
+    if start is not None and objective == "minmax" and instance.mission_time(start) < instance.mission_time(tours):
         tours = start
     return _result(instance, tours, outcome.status, bound)
 
@@ -396,7 +392,7 @@ def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float
         return None
     first = canonical_tours(instance, first)
     if on_progress is not None:
-        on_progress(_mission(instance, first), lower)
+        on_progress(instance.mission_time(first), lower)
     return solve_by_partition(instance, first, solver_name,
                               time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
 

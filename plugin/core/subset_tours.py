@@ -64,12 +64,11 @@ class _Legs:
 
 @dataclass(frozen=True)
 class TourTable:
-    """Every set of rows (bit r of a mask = 0-based row r) one UAV can fly within ``cap``."""
+    """Every set of rows (bit r of a mask = 0-based row r) one UAV can fly within the cap it was listed for."""
     masks: np.ndarray
     """(T,) int64 row sets."""
     flights: np.ndarray
     """(T,) seconds: the least flight of a tour over each set."""
-    cap: float
 
     def sizes(self) -> np.ndarray:
         """(T,) number of rows in each set."""
@@ -78,12 +77,12 @@ class TourTable:
     def within(self, cap: float) -> TourTable:
         """The sets flown within a smaller ``cap``."""
         keep = self.flights <= cap + abs(cap) * _ROUNDING
-        return TourTable(self.masks[keep], self.flights[keep], cap)
+        return TourTable(self.masks[keep], self.flights[keep])
 
     def at_least(self, count: int) -> TourTable:
         """The sets of ``count`` rows or more."""
         keep = self.sizes() >= count
-        return TourTable(self.masks[keep], self.flights[keep], self.cap)
+        return TourTable(self.masks[keep], self.flights[keep])
 
 
 def _within(best: np.ndarray, legs: _Legs, cap: float) -> np.ndarray:
@@ -138,7 +137,7 @@ def tour_table(times_k: np.ndarray, rows: int, avoid_diagonals: bool, cap: float
     would hold more than ``max_states`` (set, pass) values, ``should_stop()`` turns true or
     there are more than :data:`MAX_ROWS` rows."""
     legs = _Legs.of(np.asarray(times_k, dtype=float), rows, avoid_diagonals)
-    cap_given, cap = cap, cap + abs(cap) * _ROUNDING          # a sum in another order may differ in its last bit
+    cap = cap + abs(cap) * _ROUNDING                         # a sum in another order may differ in its last bit
     masks, flights = [], []
     if rows > MAX_ROWS:
         raise TooManyTours()
@@ -148,8 +147,8 @@ def tour_table(times_k: np.ndarray, rows: int, avoid_diagonals: bool, cap: float
         masks.append(layer_masks[fits])
         flights.append(flight[fits])
     if not masks:
-        return TourTable(np.empty(0, dtype=np.int64), np.empty(0), cap_given)
-    return TourTable(np.concatenate(masks), np.concatenate(flights), cap_given)
+        return TourTable(np.empty(0, dtype=np.int64), np.empty(0))
+    return TourTable(np.concatenate(masks), np.concatenate(flights))
 
 
 def quickest_tour(times_k: np.ndarray, positions: list[int], avoid_diagonals: bool) -> tuple[int, ...]:

@@ -81,8 +81,9 @@ def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
             for k, t in enumerate(tables)]
 
 
-def _same_batch(instance: RoutingInstance, a: int, b: int) -> bool:
-    return (np.array_equal(instance.times[a], instance.times[b]) and instance.batteries[a] == instance.batteries[b]
+def _same_batch(instance: RoutingInstance, leader: list[int], a: int, b: int) -> bool:
+    """Slots a and b are interchangeable: same travel times, battery and setup delay."""
+    return (leader[a] == leader[b] and instance.batteries[a] == instance.batteries[b]
             and instance.setup_delays[a] == instance.setup_delays[b])
 
 
@@ -117,12 +118,13 @@ class _Master:
         problem += launched[0] == 1, "first_uav_launches"
         if instance.uav_count is not None:
             problem += pulp.lpSum(launched) == instance.uav_count, "forced_count"
+        leader = instance.same_times_as()
         for a, b in pairwise(range(slots)):
-            if _same_batch(instance, a, b):
+            if _same_batch(instance, leader, a, b):
                 low_a = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[a].items()})
                 low_b = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[b].items()})
                 problem += low_b >= low_a + 1 - rows * (1 - launched[b]), f"batch_order_{a}"
-        self.problem, self.chosen, self.longest = problem, chosen, longest
+        self.problem, self.chosen = problem, chosen
 
     def tours(self, instance: RoutingInstance) -> tuple[tuple[int, ...], ...]:
         """One tour per slot from the chosen columns, () for slots not launched."""
@@ -134,10 +136,6 @@ class _Master:
             for k in range(instance.slot_count))
 
 
-def _mission(instance: RoutingInstance, tours) -> float | None:
-    return None if tours is None else max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-
-
 def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], ...] | None, solver_name: str,
                        enumeration_deadline: float, time_limit_s: float, mip_gap: float,
                        is_canceled: Callable[[], bool],
@@ -147,7 +145,7 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`).
     Raises :class:`.SolveCancelled` once ``is_canceled()`` turns true."""
     started = time.monotonic()
-    ceiling = _mission(instance, known)
+    ceiling = None if known is None else instance.mission_time(known)
     try:
         columns = _tables(instance, ceiling, enumeration_deadline, is_canceled)
     except TooManyTours:
@@ -166,7 +164,7 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
         bound = None if outcome.bound is None else min(outcome.bound, ceiling)
         return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
     tours = master.tours(instance)
-    mission = _mission(instance, tours)
+    mission = instance.mission_time(tours)
     if outcome.status == OPTIMAL:                         # proven within mip_gap (and HiGHS's own tolerances)
         bound = max(outcome.bound if outcome.bound is not None else mission, mission * (1 - mip_gap))
     else:
