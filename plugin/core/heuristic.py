@@ -11,17 +11,21 @@ is entered from its ``end``: consecutive rows alternate direction, and the progr
 links passes that alternate. Route times follow eq. 6 (setup delay d_k plus Σ C_ij/V^k),
 batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`.
 
-1. Construction: every split of the row order into m contiguous blocks (one per launched
-   UAV, UAV k flying the k-th block with its own delay, speed and battery), for every
-   m ≤ M (or the forced m), by dynamic programming on "first j rows covered by UAVs 1 … k"
-   minimising the latest landing; a best-fit insertion when no block split fits the batteries.
+1. Construction: every split of the row order into m contiguous blocks, one per launched
+   UAV, for every m ≤ M (or the forced m), by dynamic programming on "first j rows covered,
+   so many UAVs of each operator batch used" minimising the latest landing (which batch flies
+   which block is free: the last batch, launched latest, takes the rows nearest the base,
+   wherever they are in the sweep); a best-fit insertion when no block split fits the batteries.
 2. Local search on the true times, each accepted move lowering the larger of the two landing
    times it changes (or, at equal larger one, their sum), so the sorted vector of landing
    times falls lexicographically and the search ends: relocate a block of 1–3 rows to another
    route (or to the next UAV, launching it), swap two rows between routes, exchange the tails
    of two routes of identical UAVs, or-opt and 2-opt inside a route (direction flips come free
-   with every evaluation); then ruin and recreate (take 2–8 neighbouring rows out, reinsert
-   each where it costs least, descend again, threshold acceptance) while time allows.
+   with every evaluation). Moves between routes only create legs between near rows (a
+   granular neighbourhood), and a pair of routes found without an improving move is not
+   searched again until one of them changes. Then ruin and recreate (take 2–8 neighbouring
+   rows out, reinsert them one by one or in pairs where the landing is least, descend again,
+   threshold acceptance) while time allows.
 3. Batteries too tight for any block split and for best-fit insertion: the best split without
    batteries is repaired by the same local search with a heavy price on every second of
    flight over a battery, until every battery holds.
@@ -43,11 +47,15 @@ _EPS = 1e-9
 _SEGMENT_LENGTHS = (1, 2, 3)
 _REPAIR_PENALTY = 1e6
 _STARTS = 3
+"""Numbers of UAVs whose block split starts a local search (the best few by their DP value)."""
 _STALE_ROUNDS = 3
+"""Ruin-and-recreate rounds without gain, per row, before the search stops early."""
 _THRESHOLD = 0.003
 """Ruin and recreate goes on from plans whose latest landing is at most 0.3 % above the best."""
-"""Ruin-and-recreate rounds without gain, per row, before the search stops early."""
-"""Numbers of UAVs whose block split starts a local search (the best few by their DP value)."""
+_NEAR = 8
+"""Rows counted as near a row: moves between routes only create legs between near rows."""
+_MAX_BATCH_STATES = 4096
+"""Largest number of (UAVs used per batch) states of :func:`_batch_splits`."""
 
 
 def _never() -> bool:
@@ -90,8 +98,9 @@ class _Times:
         """Directions the next row may take after a row flown in direction o."""
         closeness = np.array(self.link[0]).min(axis=(1, 3))           # (R, R) least leg from row to row
         np.fill_diagonal(closeness, np.inf)
-        self.nearest = np.argsort(closeness, axis=1)[:, :7].tolist()
-        """The 7 rows nearest each row (least leg between them, at the first UAV's times)."""
+        self.nearest = np.argsort(closeness, axis=1)[:, :_NEAR].tolist()
+        """The rows nearest each row (least leg between them, at the first UAV's times)."""
+        self.near = [frozenset(row) for row in self.nearest]
 
 
 State = tuple[float, float]
@@ -249,6 +258,11 @@ class _Search:
         self.deadline = deadline
         self.is_canceled = is_canceled
         self.plan: list[_Route] = []
+        self.settled: set[tuple[int, tuple[int, ...], int, tuple[int, ...]]] = set()
+        """(a, rows of a, b, rows of b) known to have no improving move out of a involving b:
+        a move's value depends on those two routes only, so the pair stays settled."""
+        self.tight: set[tuple[int, tuple[int, ...]]] = set()
+        """(times group, rows) of routes no or-opt or 2-opt move shortens."""
 
     def load(self, seqs: list[list[int]]) -> None:
         self.plan = [self.make(k, seq) for k, seq in enumerate(seqs)]
@@ -298,70 +312,97 @@ class _Search:
             launched.append(count)
         return launched
 
-    def relocations(self, a: int):
-        """Move a block of 1–3 consecutive rows of route a, in either order, into another route."""
+    def removals(self, a: int) -> list[tuple[list[int], list[int], float]]:
+        """(block, rest, flight of the rest) for every block of 1–3 consecutive rows of route a."""
         ra = self.plan[a]
-        n = len(ra.seq)
+        n, out = len(ra.seq), []
         for length in _SEGMENT_LENGTHS:
             for i in range(n - length + 1):
-                block = ra.seq[i:i + length]
                 rest = ra.seq[:i] + ra.seq[i + length:]
                 if not rest and self.forced is not None:
                     continue
-                fa = self.r.join(a, self._left(ra, i), None, self._right(ra, i + length))
-                for b in self._targets(a):
-                    rb = self.plan[b]
-                    for piece in ((block, block[::-1]) if length > 1 else (block,)):
-                        middle = (piece[0], piece[-1], self.r.segment(b, piece))
-                        for g in range(len(rb.seq) + 1):
-                            fb = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
-                            yield (a, fa, rest, b, fb, rb.seq[:g] + piece + rb.seq[g:])
+                out.append((ra.seq[i:i + length], rest,
+                            self.r.join(a, self._left(ra, i), None, self._right(ra, i + length))))
+        return out
 
-    def swaps(self, a: int):
-        """Exchange one row of route a with one row of another launched route."""
-        ra = self.plan[a]
-        for b, rb in enumerate(self.plan):
-            if b == a or not rb.seq:
+    def relocations(self, a: int, b: int, removals):
+        """Move a block of 1–3 consecutive rows of route a, in either order, into route b."""
+        rb, near = self.plan[b], self.r.times.near
+        for block, rest, fa in removals:
+            close = near[block[0]] | near[block[-1]]
+            spots = [g for g in range(len(rb.seq) + 1)
+                     if not rb.seq or (g > 0 and rb.seq[g - 1] in close) or (g < len(rb.seq) and rb.seq[g] in close)]
+            if not spots:
                 continue
-            for i, x in enumerate(ra.seq):
-                for j, y in enumerate(rb.seq):
-                    fa = self.r.join(a, self._left(ra, i), (y, y, self.r.segment(a, [y])), self._right(ra, i + 1))
-                    fb = self.r.join(b, self._left(rb, j), (x, x, self.r.segment(b, [x])), self._right(rb, j + 1))
-                    yield (a, fa, ra.seq[:i] + [y] + ra.seq[i + 1:], b, fb, rb.seq[:j] + [x] + rb.seq[j + 1:])
+            for piece in ((block, block[::-1]) if len(block) > 1 else (block,)):
+                middle = (piece[0], piece[-1], self.r.segment(b, piece))
+                for g in spots:
+                    fb = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
+                    yield (a, fa, rest, b, fb, rb.seq[:g] + piece + rb.seq[g:])
 
-    def tail_exchanges(self, a: int):
+    def swaps(self, a: int, b: int):
+        """Exchange one row of route a with one row of route b."""
+        ra, rb, near = self.plan[a], self.plan[b], self.r.times.near
+        for i, x in enumerate(ra.seq):
+            for j, y in enumerate(rb.seq):
+                if y not in near[x]:
+                    continue
+                fa = self.r.join(a, self._left(ra, i), (y, y, self.r.segment(a, [y])), self._right(ra, i + 1))
+                fb = self.r.join(b, self._left(rb, j), (x, x, self.r.segment(b, [x])), self._right(rb, j + 1))
+                yield (a, fa, ra.seq[:i] + [y] + ra.seq[i + 1:], b, fb, rb.seq[:j] + [x] + rb.seq[j + 1:])
+
+    def tail_exchanges(self, a: int, b: int):
         """Route a keeps its first i rows and takes route b's rows from j on, and vice versa
         (only between UAVs with identical travel times, whose partial sums are exchangeable)."""
-        ra, group = self.plan[a], self.r.times.group
-        for b, rb in enumerate(self.plan):
-            if b == a or not rb.seq or group[a] != group[b]:
-                continue
-            for i in range(len(ra.seq) + 1):
-                for j in range(len(rb.seq) + 1):
-                    sa, sb = ra.seq[:i] + rb.seq[j:], rb.seq[:j] + ra.seq[i:]
-                    if (not sa or not sb) and self.forced is not None:
-                        continue
-                    fa = self.r.join(a, self._left(ra, i), None, self._right(rb, j))
-                    fb = self.r.join(b, self._left(rb, j), None, self._right(ra, i))
-                    yield (a, fa, sa, b, fb, sb)
+        ra, rb, near = self.plan[a], self.plan[b], self.r.times.near
+        if self.r.times.group[a] != self.r.times.group[b]:
+            return
+        for i in range(len(ra.seq) + 1):
+            for j in range(len(rb.seq) + 1):
+                sa, sb = ra.seq[:i] + rb.seq[j:], rb.seq[:j] + ra.seq[i:]
+                if (not sa or not sb) and self.forced is not None:
+                    continue
+                if 0 < i and j < len(rb.seq) and rb.seq[j] not in near[ra.seq[i - 1]] \
+                        and 0 < j and i < len(ra.seq) and ra.seq[i] not in near[rb.seq[j - 1]]:
+                    continue
+                fa = self.r.join(a, self._left(ra, i), None, self._right(rb, j))
+                fb = self.r.join(b, self._left(rb, j), None, self._right(ra, i))
+                yield (a, fa, sa, b, fb, sb)
+
+    def _best_between(self, a: int, b: int, removals):
+        """The best move out of route a involving route b that lowers their (max, sum) of
+        landing times, or None; pairs of routes already found without one are skipped."""
+        ra, rb = self.plan[a], self.plan[b]
+        pair = (a, tuple(ra.seq), b, tuple(rb.seq))
+        if pair in self.settled:
+            return None
+        old = (max(ra.land, rb.land), ra.land + rb.land)
+        moves = [self.relocations(a, b, removals)]
+        if rb.seq:
+            moves += [self.swaps(a, b), self.tail_exchanges(a, b)]
+        best, best_key = None, None
+        for generator in moves:
+            for move in generator:
+                key = self._pair(*move)
+                if key is not None and self._better(key, old) and (best_key is None or self._better(key, best_key)):
+                    best, best_key = move, key
+        if best is None and not self.out_of_time():
+            self.settled.add(pair)
+        return None if best is None else (best_key, best)
 
     def between_routes(self) -> bool:
         """Apply the best move out of the latest-landing route that improves; True if one did."""
         order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)
         for a in order:
-            best, best_key = None, None
-            for generator in (self.relocations, self.swaps, self.tail_exchanges):
-                for move in generator(a):
-                    a_, fa, sa, b, fb, sb = move
-                    key = self._pair(a_, fa, sa, b, fb, sb)
-                    if key is None:
-                        continue
-                    old = (max(self.plan[a_].land, self.plan[b].land), self.plan[a_].land + self.plan[b].land)
-                    if self._better(key, old) and (best_key is None or self._better(key, best_key)):
-                        best, best_key = move, key
+            removals = self.removals(a)
+            best = None
+            for b in self._targets(a):
+                found = self._best_between(a, b, removals)
+                if found is not None and (best is None or self._better(found[0], best[0])):
+                    best = found
                 if self.out_of_time():
                     break
-            if best is not None and self._apply(best):
+            if best is not None and self._apply(best[1]):
                 return True
             if self.out_of_time():
                 return False
@@ -391,8 +432,13 @@ class _Search:
         improved = False
         for k, route in enumerate(self.plan):
             while route.seq and not self.out_of_time():
+                known = (self.r.times.group[k], tuple(route.seq))
+                if known in self.tight:
+                    break
                 better = self._or_opt(k, route) or self._two_opt(k, route)
                 if better is None:
+                    if not self.out_of_time():
+                        self.tight.add(known)
                     break
                 route = self.plan[k] = self.make(k, better)
                 improved = True
@@ -436,8 +482,8 @@ class _Search:
         return all(self.r.within_battery(k, route.flight) for k, route in enumerate(self.plan))
 
     def run(self, rng: random.Random, until_feasible: bool = False, target: float = 0.0) -> None:
-        """Descend, then ruin and recreate: take a stretch of 2–6 rows of the sweep out of their
-        routes, put each back where it raises its route least, descend again; go on from the
+        """Descend, then ruin and recreate: take 2–8 neighbouring rows out of their routes, put
+        them back (:meth:`_pieces`) where the landing is least, descend again; go on from the
         result if its latest landing is within :data:`_THRESHOLD` of the best one (a threshold
         acceptance that lets the search leave a local optimum), and keep the best plan seen.
         Stops at the deadline, after :data:`_STALE_ROUNDS` rounds per row without a new best,
@@ -458,9 +504,7 @@ class _Search:
                 continue
             flown = [seq for seq in seqs if seq]
             self.load(flown + [[] for _ in range(self.slots - len(flown))])
-            order = sorted(taken)
-            rng.shuffle(order)
-            if not all(self._reinsert(r) for r in order):
+            if not all(self._reinsert(piece) for piece in self._pieces(taken, rng)):
                 self.load(saved)
                 continue
             self.descend()
@@ -479,42 +523,57 @@ class _Search:
             return set(range(seed, min(rows, seed + size)))
         return {seed, *self.r.times.nearest[seed][:size - 1]}
 
-    def _reinsert(self, row: int) -> bool:
-        """Put ``row`` where the resulting landing time is least (a new UAV if allowed)."""
+    @staticmethod
+    def _pieces(taken: set[int], rng: random.Random) -> list[list[int]]:
+        """The rows taken out, to put back one by one or, half the time, as pairs of rows
+        neighbouring in the sweep (a route keeps its parity: with eqs. 13–14 a route of an odd
+        number of rows ends on the far side), in random order."""
+        order = sorted(taken)
+        if rng.random() < 0.5:
+            pieces = [[r] for r in order]
+        else:
+            pieces = [order[i:i + 2] for i in range(0, len(order), 2)]
+        rng.shuffle(pieces)
+        return pieces
+
+    def _reinsert(self, piece: list[int]) -> bool:
+        """Put ``piece`` (rows, in either order) where the resulting landing time is least (a
+        new UAV if allowed)."""
         best = None
         for b in self._targets(-1):
             rb = self.plan[b]
-            middle = (row, row, self.r.segment(b, [row]))
-            for g in range(len(rb.seq) + 1):
-                flight = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
-                seq = rb.seq[:g] + [row] + rb.seq[g:]
-                if self.r.fits(b, flight):
-                    land = self.r.land(b, flight, seq)
-                    if best is None or land < best[0]:
-                        best = (land, b, seq)
+            for rows in ((piece, piece[::-1]) if len(piece) > 1 else (piece,)):
+                middle = (rows[0], rows[-1], self.r.segment(b, rows))
+                for g in range(len(rb.seq) + 1):
+                    flight = self.r.join(b, self._left(rb, g), middle, self._right(rb, g))
+                    seq = rb.seq[:g] + rows + rb.seq[g:]
+                    if self.r.fits(b, flight):
+                        land = self.r.land(b, flight, seq)
+                        if best is None or land < best[0]:
+                            best = (land, b, seq)
         if best is None:
             return False
         self.plan[best[1]] = self.make(best[1], best[2])
         return True
 
 
-def _block_splits(routes: _Routes, slots: int, batteries: bool = True) -> tuple[np.ndarray, dict]:
-    """best[k, j]: least latest landing when UAVs 1 … k fly rows 0 … j − 1 in k contiguous
-    non-empty blocks; ``cut[k, j]`` the first row of UAV k's block."""
-    rows = routes.times.rows
-    best = np.full((slots + 1, rows + 1), np.inf)
+def _block_splits(routes: _Routes, slots: int, order: list[int], batteries: bool = True) -> tuple[np.ndarray, dict]:
+    """best[k, j]: least latest landing when UAVs 1 … k fly the first j rows of ``order`` in k
+    contiguous non-empty blocks, UAV k the k-th block; ``cut[k, j]`` where the k-th block starts."""
+    length = len(order)
+    best = np.full((slots + 1, length + 1), np.inf)
     best[0, 0] = 0.0
     cut: dict[tuple[int, int], int] = {}
     flights: dict[int, np.ndarray] = {}
     for k in range(1, slots + 1):
         g = routes.times.group[k - 1]
         if g not in flights:
-            flights[g] = _block_flights(routes, k - 1)
-        flight = flights[g]                                 # flight[i, j]: rows i … j, one UAV
+            flights[g] = _block_flights(routes, k - 1, order)
+        flight = flights[g]                                 # flight[i, j]: rows i … j of the order, one UAV
         land = routes.delays[k - 1] + flight
         if batteries:
             land[flight > routes.batteries[k - 1] * (1 + _EPS)] = np.inf
-        for j in range(1, rows + 1):
+        for j in range(1, length + 1):
             candidates = np.maximum(best[k - 1, :j], land[:j, j - 1])
             i = int(np.argmin(candidates))
             if np.isfinite(candidates[i]):
@@ -522,36 +581,127 @@ def _block_splits(routes: _Routes, slots: int, batteries: bool = True) -> tuple[
     return best, cut
 
 
-def _block_flights(routes: _Routes, k: int) -> np.ndarray:
-    """(R, R) flight time of rows i … j (i ≤ j) in order for slot k, best directions; inf below."""
+def _interchangeable(routes: _Routes, slots: int) -> list[list[int]]:
+    """Runs of consecutive slots with the same travel times, battery and setup delay (one
+    operator batch of identical UAVs), in launch order."""
+    runs: list[list[int]] = []
+    for k in range(slots):
+        last = runs[-1][-1] if runs else None
+        if last is not None and routes.times.group[k] == routes.times.group[last] \
+                and routes.batteries[k] == routes.batteries[last] and routes.delays[k] == routes.delays[last]:
+            runs[-1].append(k)
+        else:
+            runs.append([k])
+    return runs
+
+
+def _batch_splits(routes: _Routes, slots: int, order: list[int],
+                  batteries: bool = True) -> dict[int, tuple[float, list[list[int]]]] | None:
+    """Per number m of launched UAVs, the least latest landing of ``order`` cut into m
+    contiguous blocks, each flown by a UAV of any batch (the first m slots launch; which
+    batch flies which block is free, unlike :func:`_block_splits`), with the blocks per slot.
+    A dynamic programme over (UAVs used per batch, rows covered); None when those states
+    exceed :data:`_MAX_BATCH_STATES`."""
+    batches = _interchangeable(routes, slots)
+    sizes = [len(b) for b in batches]
+    radix = np.cumprod([1] + [n + 1 for n in sizes[:-1]]).tolist()
+    count = int(np.prod([n + 1 for n in sizes]))
+    if count > _MAX_BATCH_STATES:
+        return None
+    n = len(order)
+    flights: dict[int, np.ndarray] = {}
+    lands = []
+    for batch in batches:
+        g = routes.times.group[batch[0]]
+        if g not in flights:
+            flights[g] = _block_flights(routes, batch[0], order)
+        land = np.full((n + 1, n + 1), np.inf)
+        land[:n, 1:] = routes.delays[batch[0]] + flights[g]       # land[i, j]: rows i … j − 1
+        if batteries:
+            land[:n, 1:][flights[g] > routes.batteries[batch[0]] * (1 + _EPS)] = np.inf
+        lands.append(land)
+    best = np.full((count, n + 1), np.inf)
+    best[0, 0] = 0.0
+    came = np.full((count, n + 1), -1, dtype=np.int64)           # batch of the last block
+    cut = np.zeros((count, n + 1), dtype=np.int64)
+    used = [[(state // radix[c]) % (sizes[c] + 1) for c in range(len(sizes))] for state in range(count)]
+    for state in sorted(range(1, count), key=lambda s_: sum(used[s_])):
+        for c, u in enumerate(used[state]):
+            if u == 0:
+                continue
+            previous = best[state - radix[c]]
+            if not np.isfinite(previous).any():
+                continue
+            candidates = np.maximum(previous[:, None], lands[c])
+            at = candidates.argmin(axis=0)
+            value = candidates[at, np.arange(n + 1)]
+            better = value < best[state]
+            best[state][better], came[state][better], cut[state][better] = value[better], c, at[better]
+    out = {}
+    for m in range(1, slots + 1):
+        state, left = 0, m
+        for c, size in enumerate(sizes):
+            state += radix[c] * min(size, left)
+            left -= min(size, left)
+        if left or not np.isfinite(best[state, n]):
+            continue
+        seqs: list[list[int]] = [[] for _ in range(slots)]
+        j, here = n, state
+        while j > 0:
+            c, i = int(came[here, j]), int(cut[here, j])
+            seqs[batches[c][used[here][c] - 1]] = order[i:j]
+            here, j = here - radix[c], i
+        out[m] = (float(best[state, n]), seqs)
+    return out
+
+
+def _block_flights(routes: _Routes, k: int, order: list[int]) -> np.ndarray:
+    """(n, n) flight time of rows order[i … j] (i ≤ j) in that order for slot k, best
+    directions; inf below the diagonal."""
     t = routes.times
     g = t.group[k]
-    rows = t.rows
-    enter, back = np.array(t.enter[g]), np.array(t.back[g])
-    row, link = np.array(t.row[g]), np.array(t.link[g])
-    out = np.full((rows, rows), np.inf)
-    state = np.full((rows, 2), np.inf)                     # state[i, o]: rows i … j − 1, last one in o
-    for j in range(rows):
-        fresh = enter[j] + row[j]
-        step = np.full((rows, 2), np.inf)
+    n = len(order)
+    enter, back = np.array(t.enter[g])[order], np.array(t.back[g])[order]
+    row = np.array(t.row[g])[order]
+    link = np.array(t.link[g])
+    out = np.full((n, n), np.inf)
+    state = np.full((n, 2), np.inf)                        # state[i, o]: rows i … j − 1, last one in o
+    for j in range(n):
+        step = np.full((n, 2), np.inf)
         if j > 0:
+            leg = link[order[j - 1], :, order[j], :]
             for o in (0, 1):
                 for p in t.after[o]:
-                    step[:, p] = np.minimum(step[:, p], state[:, o] + link[j - 1, o, j, p] + row[j, p])
-        step[j] = fresh
+                    step[:, p] = np.minimum(step[:, p], state[:, o] + leg[o, p] + row[j, p])
+        step[j] = enter[j] + row[j]
         state = step
         out[:, j] = np.min(state + back[j][None, :], axis=1)
     return out
 
 
-def _blocks(cut: dict, m: int, rows: int) -> list[list[int]]:
+def _blocks(cut: dict, m: int, order: list[int]) -> list[list[int]]:
+    """The m blocks of ``order`` that ``cut`` marks."""
     seqs: list[list[int]] = [[] for _ in range(m)]
-    last = rows
+    last = len(order)
     for k in range(m, 0, -1):
         first = cut[k, last]
-        seqs[k - 1] = list(range(first, last))
+        seqs[k - 1] = order[first:last]
         last = first
     return seqs
+
+
+def _splits(routes: _Routes, slots: int, batteries: bool = True) -> dict[int, tuple[float, list[list[int]]]]:
+    """Per number m of launched UAVs, the least latest landing of the sweep order cut into m
+    contiguous blocks and the blocks per slot: :func:`_batch_splits`, or :func:`_block_splits`
+    when the batches are too many for it."""
+    rows = routes.times.rows
+    sweep = list(range(rows))
+    splits = _batch_splits(routes, slots, sweep, batteries)
+    if splits is not None:
+        return splits
+    best, cut = _block_splits(routes, slots, sweep, batteries)
+    return {m: (float(best[m, rows]), _blocks(cut, m, sweep) + [[] for _ in range(slots - m)])
+            for m in range(1, min(slots, rows) + 1) if np.isfinite(best[m, rows])}
 
 
 def _best_fit(routes: _Routes, slots: int, forced: int | None) -> list[list[int]] | None:
@@ -584,13 +734,13 @@ def _repaired(routes: _Routes, slots: int, forced: int | None, deadline: float,
     """When no block split fits the batteries: the best split without batteries, then local
     search with every second over a battery costing :data:`_REPAIR_PENALTY` s of landing
     time, until all fit; None if they still do not."""
-    best, cut = _block_splits(routes, slots, batteries=False)
     rows = routes.times.rows
     m = forced if forced is not None else min(slots, rows)
-    if not np.isfinite(best[m, rows]):
+    splits = _splits(routes, slots, batteries=False)
+    if m not in splits:
         return None
     search = _Search(routes, slots, forced, deadline, is_canceled)
-    search.load(_blocks(cut, m, rows) + [[] for _ in range(slots - m)])
+    search.load(splits[m][1])
     routes.penalty = _REPAIR_PENALTY
     try:
         search.run(rng, until_feasible=True)
@@ -612,10 +762,9 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     times = _Times(instance)
     routes = _Routes(instance, times)
     slots, forced = instance.slot_count, instance.uav_count
-    best, cut = _block_splits(routes, slots)
-    counts = [forced] if forced is not None else list(range(1, min(slots, times.rows) + 1))
-    counts = sorted((m for m in counts if np.isfinite(best[m, times.rows])), key=lambda m: best[m, times.rows])
-    starts = [_blocks(cut, m, times.rows) + [[] for _ in range(slots - m)] for m in counts[:_STARTS]]
+    splits = _splits(routes, slots)
+    counts = sorted((m for m in splits if forced is None or m == forced), key=lambda m: splits[m][0])
+    starts = [splits[m][1] for m in counts[:_STARTS]]
     if not starts:
         fallback = _best_fit(routes, slots, forced)
         if fallback is None:

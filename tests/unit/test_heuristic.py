@@ -4,13 +4,20 @@ Every plan is turned into a MissionPlan by the hand-built helper of test_milp_pa
 the independent validator; expected mission times come from the paper or are worked out here.
 """
 
-from itertools import pairwise
+from itertools import combinations, pairwise, permutations, product
 
 import numpy as np
 import pytest
 from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
 from uavcoverage.plugin.core.fleet import Fleet, Uav
-from uavcoverage.plugin.core.graph import EuclideanTransit, node_points, travel_times
+from uavcoverage.plugin.core.graph import (
+    EuclideanTransit,
+    end_node,
+    node_points,
+    path_time,
+    start_node,
+    travel_times,
+)
 from uavcoverage.plugin.core.heuristic import heuristic_tours
 from uavcoverage.plugin.core.milp import RoutingInstance, RoutingResult, contiguous_tours
 from uavcoverage.plugin.core.rows import Row
@@ -138,3 +145,46 @@ def test_a_zero_budget_still_returns_the_construction():
     tours = heuristic_tours(instance, time_budget_s=0.0)
     assert check_as_plan(as_result(instance, tours), rows, base, fleet, times).ok
     assert all(a != b for tour in tours for a, b in pairwise(tour))
+
+
+def ordered_block_flight(times_k, block, avoid_diagonals):
+    """Least flight of ``block`` (1-based rows) in that order, over every choice of directions."""
+    best = np.inf
+    for forward in product((True, False), repeat=len(block)):
+        if avoid_diagonals and any(a == b for a, b in pairwise(forward)):
+            continue
+        nodes = [0]
+        for r, f in zip(block, forward):
+            nodes += [start_node(r), end_node(r)] if f else [end_node(r), start_node(r)]
+        best = min(best, path_time(times_k, (*nodes, 0)))
+    return best
+
+
+def best_contiguous_split(instance, any_batch_order):
+    """Brute force: the sweep order cut into m contiguous blocks for the first m slots, each block
+    on its own slot (in launch order, or in any order), least latest landing over every m."""
+    rows = (instance.node_count - 1) // 2
+    times = np.asarray(instance.times)
+    best = np.inf
+    for m in range(1, min(instance.slot_count, rows) + 1):
+        for cuts in combinations(range(1, rows), m - 1):
+            edges = (0, *cuts, rows)
+            blocks = [list(range(a + 1, b + 1)) for a, b in pairwise(edges)]
+            for slots in (permutations(range(m)) if any_batch_order else [range(m)]):
+                lands = [instance.setup_delays[k] + ordered_block_flight(times[k], block, instance.avoid_diagonals)
+                         for k, block in zip(slots, blocks)]
+                if all(ordered_block_flight(times[k], block, instance.avoid_diagonals) <= instance.batteries[k]
+                       for k, block in zip(slots, blocks)):
+                    best = min(best, max(lands))
+    return best
+
+
+def test_the_construction_lets_any_batch_fly_any_block():
+    # the base beside the middle rows: the last batch (launched 5 min later) should fly the middle
+    # block, which a split that gives UAV k the k-th block in the sweep cannot do
+    rows = rectangle(8, 900.0)
+    fleet = Fleet.uniform(4, 12.0, 3600.0, 2, 60.0)
+    _, instance = geometric(rows, (-100.0, 400.0), fleet)
+    construction = as_result(instance, heuristic_tours(instance, time_budget_s=0.0)).objective_s
+    assert construction == pytest.approx(best_contiguous_split(instance, any_batch_order=True), rel=1e-9)
+    assert construction < best_contiguous_split(instance, any_batch_order=False) - 1.0
