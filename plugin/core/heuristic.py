@@ -481,17 +481,20 @@ class _Search:
     def feasible(self) -> bool:
         return all(self.r.within_battery(k, route.flight) for k, route in enumerate(self.plan))
 
-    def run(self, rng: random.Random, until_feasible: bool = False, target: float = 0.0) -> None:
+    def run(self, rng: random.Random, until_feasible: bool = False, target: float = 0.0,
+            on_best: Callable[[float], None] = lambda _: None) -> None:
         """Descend, then ruin and recreate: take 2–8 neighbouring rows out of their routes, put
         them back (:meth:`_pieces`) where the landing is least, descend again; go on from the
         result if its latest landing is within :data:`_THRESHOLD` of the best one (a threshold
         acceptance that lets the search leave a local optimum), and keep the best plan seen.
         Stops at the deadline, after :data:`_STALE_ROUNDS` rounds per row without a new best,
         when the latest landing reaches ``target`` (a proven bound), or, with
-        ``until_feasible``, once every battery holds."""
+        ``until_feasible``, once every battery holds. ``on_best`` hears each new best latest
+        landing."""
         self.descend()
         rows = self.r.times.rows
         best, best_key = [route.seq for route in self.plan], self.key()
+        on_best(best_key[0])
         stale = 0
         while not self.out_of_time() and rows > 1 and stale < _STALE_ROUNDS * rows:
             if (until_feasible and self.feasible()) or best_key[0] <= target * (1 + _EPS):
@@ -511,6 +514,7 @@ class _Search:
             key = self.key()
             if self._better(key, best_key):
                 best, best_key, stale = [route.seq for route in self.plan], key, 0
+                on_best(key[0])
             elif key[0] > best_key[0] * (1 + _THRESHOLD):
                 self.load(saved)
         self.load(best)
@@ -751,11 +755,13 @@ def _repaired(routes: _Routes, slots: int, forced: int | None, deadline: float,
 
 def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
                     is_canceled: Callable[[], bool] = _never,
-                    target_s: float = 0.0) -> tuple[tuple[int, ...], ...] | None:
+                    target_s: float = 0.0,
+                    on_plan: Callable[[float], None] | None = None) -> tuple[tuple[int, ...], ...] | None:
     """A feasible plan for ``instance`` (one tour per slot, :mod:`.milp` numbering, () when a
     UAV stays home), or None when no block split, best-fit insertion or battery repair fits
     the batteries. ``time_budget_s`` bounds the local search (the construction always runs);
     it also stops once the mission time reaches ``target_s`` (pass a proven lower bound).
+    ``on_plan`` hears the mission time of each better plan as the search finds it.
     Deterministic for a given instance and budget (seeded ruin and recreate)."""
     deadline = time.monotonic() + time_budget_s
     rng = random.Random(0)
@@ -772,12 +778,18 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
         starts = [fallback] if fallback is not None else []
     if not starts:
         return None
-    found = None
+    found, heard = None, [_INF]
+
+    def better_plan(mission: float) -> None:
+        if on_plan is not None and mission < heard[0] * (1 - _EPS):
+            heard[0] = mission
+            on_plan(mission)
+
     for index, seqs in enumerate(starts):
         share = (deadline - time.monotonic()) / (len(starts) - index)
         search = _Search(routes, slots, forced, time.monotonic() + max(share, 0.0), is_canceled)
         search.load(seqs)
-        search.run(rng, target=target_s)
+        search.run(rng, target=target_s, on_best=better_plan)
         if found is None or _Search._better(search.key(), found.key()):
             found = search
     return tuple(routes.tour(k, route.seq) for k, route in enumerate(found.plan))

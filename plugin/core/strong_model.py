@@ -338,7 +338,8 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
             candidates.append(quick.tours)
             lower = max(lower, quick.lower_bound_s or 0.0)
     budget = min(HEURISTIC_MAX_S, HEURISTIC_SHARE * time_limit_s)
-    candidates.append(heuristic_tours(instance, budget, is_canceled, target_s=lower))
+    candidates.append(heuristic_tours(instance, budget, is_canceled, target_s=lower,
+                                      on_plan=_news(instance, candidates, lower, on_progress)))
     start = min((tours for tours in candidates if tours is not None and any(tours)),
                 key=instance.mission_time, default=None)
     if start is not None:
@@ -395,6 +396,21 @@ def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float
         on_progress(instance.mission_time(first), lower)
     return solve_by_partition(instance, first, solver_name,
                               time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
+
+
+def _news(instance: RoutingInstance, known: list, lower: float,
+          on_progress: ProgressHook | None) -> Callable[[float], None] | None:
+    """Pass the heuristic's plans on to ``on_progress`` as it finds them, those better than
+    the ``known`` plans only."""
+    if on_progress is None:
+        return None
+    best = min((instance.mission_time(tours) for tours in known if tours), default=float("inf"))
+
+    def hear(mission: float) -> None:
+        if mission < best:
+            on_progress(mission, lower)
+
+    return hear
 
 
 def _with_bound(instance: RoutingInstance, result: RoutingResult, lower: float) -> RoutingResult:

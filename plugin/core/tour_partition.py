@@ -38,6 +38,10 @@ from .subset_tours import TooManyTours, TourTable, quickest_tour, tour_table
 
 MAX_TABLE_STATES = 8_000_000
 """Largest layer of the tour enumeration, in (set, pass) values (8 bytes each)."""
+BUILD_RATE = 250_000
+"""Row memberships (non-zeros of the master) PuLP and HiGHS take in per second, about, on the
+2-core machines of bench/: a master that would take longer to build than the time left is
+not built (building it cannot be interrupted)."""
 _STRICT = 1e-9
 
 
@@ -142,7 +146,8 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
                        on_progress: ProgressHook | None = None) -> RoutingResult | None:
     """The min-max optimum of ``instance`` (or the ``known`` plan, proven optimal), or a plan
     and bound when the master stops at its time limit; None when the sets of rows that could
-    beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`).
+    beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`)
+    or to build into a master within ``time_limit_s`` (:data:`BUILD_RATE`).
     Raises :class:`.SolveCancelled` once ``is_canceled()`` turns true."""
     started = time.monotonic()
     ceiling = None if known is None else instance.mission_time(known)
@@ -151,6 +156,9 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     except TooManyTours:
         if is_canceled():
             raise SolveCancelled() from None
+        return None
+    memberships = sum(column.mask.bit_count() for own in columns for column in own)
+    if memberships > BUILD_RATE * (time_limit_s - (time.monotonic() - started)):
         return None
     master = _Master(instance, columns)
     remaining = max(time_limit_s - (time.monotonic() - started), 0.05)

@@ -188,3 +188,14 @@ def test_the_construction_lets_any_batch_fly_any_block():
     construction = as_result(instance, heuristic_tours(instance, time_budget_s=0.0)).objective_s
     assert construction == pytest.approx(best_contiguous_split(instance, any_batch_order=True), rel=1e-9)
     assert construction < best_contiguous_split(instance, any_batch_order=False) - 1.0
+
+
+def test_better_plans_are_heard_as_the_search_finds_them():
+    rows, base, fleet = CASES["ragged, base inside"]
+    times, instance = geometric(rows, base, fleet)
+    heard = []
+    tours = heuristic_tours(instance, time_budget_s=0.3, on_plan=heard.append)
+    assert len(heard) >= 2                                           # the search improved on its first plan
+    assert all(later < earlier for earlier, later in pairwise(heard))
+    report = check_as_plan(as_result(instance, tours), rows, base, fleet, times)
+    assert report.ok and heard[-1] == pytest.approx(report.mission_time_s, rel=1e-9)

@@ -4,6 +4,7 @@ Optima are checked against brute force (test_bounds) and against the paper's own
 without added inequalities) wherever that one proves optimality; every plan is validated.
 """
 
+from itertools import pairwise
 from math import inf
 
 import numpy as np
@@ -93,11 +94,12 @@ def test_the_solver_starts_from_the_heuristic_plan(milp_only):
     *_, instance = unproven_instance()
     heard = []
     result = strong(instance, on_progress=lambda best, bound: heard.append((best, bound)))
-    # the construction's plan, then the heuristic's, then the solver's incumbents
+    # the construction's plan, then the heuristic's as it improves, then the solver's incumbents
     assert heard[0][0] == pytest.approx(as_result(instance, heuristic_tours(instance, 0.0)).objective_s, rel=1e-9)
-    first_best = heard[1][0]
-    assert first_best == pytest.approx(as_result(instance, heuristic_tours(instance)).objective_s, rel=1e-9)
-    solver_incumbents = [best for best, _ in heard[2:] if best < inf]
+    first_best = as_result(instance, heuristic_tours(instance)).objective_s
+    searched = next(i for i, (best, _) in enumerate(heard) if best == pytest.approx(first_best, rel=1e-9))
+    assert all(later <= earlier for (earlier, _), (later, _) in pairwise(heard[:searched + 1]))
+    solver_incumbents = [best for best, _ in heard[searched + 1:] if best < inf]
     assert solver_incumbents, "HiGHS reported no incumbent: the MIP start was not taken"
     assert solver_incumbents[0] <= first_best * (1 + 1e-9)
     assert result.status == "optimal" and result.objective_s <= first_best + 1e-9

@@ -132,6 +132,19 @@ def test_too_many_sets_leave_the_instance_to_the_milp(monkeypatch):
     assert check_as_plan(result, rows, base, fleet, times).ok
 
 
+def test_a_master_too_large_to_build_in_the_time_left_is_not_built(monkeypatch):
+    rows, base, fleet = SMALL["ragged, base inside"]
+    _, instance = geometric(rows, base, fleet)
+    assert partition(instance, time_limit_s=20.0) is not None
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the master was built")
+
+    monkeypatch.setattr(tour_partition, "_Master", refuse)
+    monkeypatch.setattr(tour_partition, "BUILD_RATE", 1)           # one row membership per second
+    assert partition(instance, time_limit_s=20.0) is None
+
+
 def test_the_strong_model_proves_twelve_rows_and_four_uavs_by_partition(monkeypatch):
     # 12 rows, 4 UAVs, 2 operators: beyond brute force; the MILP must not be needed
     rows, base, fleet = ragged(12, 21), (500.0, -200.0), Fleet.uniform(4, 12.0, 1500.0, 2, 90.0)
