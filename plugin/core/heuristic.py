@@ -19,13 +19,14 @@ batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`
 2. Local search on the true times, each accepted move lowering the larger of the two landing
    times it changes (or, at equal larger one, their sum), so the sorted vector of landing
    times falls lexicographically and the search ends: relocate a block of 1–3 rows to another
-   route (or to the next UAV, launching it), swap two rows between routes, exchange the tails
+   route (or to the next UAV, launching it), swap one or two rows between routes, exchange the tails
    of two routes of identical UAVs, or-opt and 2-opt inside a route (direction flips come free
    with every evaluation). Moves between routes only create legs between near rows (a
    granular neighbourhood), and a pair of routes found without an improving move is not
    searched again until one of them changes. Then ruin and recreate (take 2–8 neighbouring
-   rows out, reinsert them one by one or in pairs where the landing is least, descend again,
-   threshold acceptance) while time allows.
+   rows out, often around the latest route, and put them back one by one or in pairs where
+   they add the least flight without landing after the best plan's mission time; descend
+   again; threshold acceptance) while time allows.
 3. Batteries too tight for any block split and for best-fit insertion: the best split without
    batteries is repaired by the same local search with a heavy price on every second of
    flight over a battery, until every battery holds.
@@ -45,6 +46,7 @@ from .milp import RoutingInstance
 _INF = float("inf")
 _EPS = 1e-9
 _SEGMENT_LENGTHS = (1, 2, 3)
+_SWAP_LENGTHS = (1, 2)
 _REPAIR_PENALTY = 1e6
 _STARTS = 3
 """Numbers of UAVs whose block split starts a local search (the best few by their DP value)."""
@@ -341,15 +343,26 @@ class _Search:
                     yield (a, fa, rest, b, fb, rb.seq[:g] + piece + rb.seq[g:])
 
     def swaps(self, a: int, b: int):
-        """Exchange one row of route a with one row of route b."""
+        """Exchange a block of :data:`_SWAP_LENGTHS` rows of route a with an equally long block
+        of near rows of route b, each put in in its better order (equal counts keep both
+        routes' parity, which matters with eqs. 13–14)."""
         ra, rb, near = self.plan[a], self.plan[b], self.r.times.near
-        for i, x in enumerate(ra.seq):
-            for j, y in enumerate(rb.seq):
-                if y not in near[x]:
-                    continue
-                fa = self.r.join(a, self._left(ra, i), (y, y, self.r.segment(a, [y])), self._right(ra, i + 1))
-                fb = self.r.join(b, self._left(rb, j), (x, x, self.r.segment(b, [x])), self._right(rb, j + 1))
-                yield (a, fa, ra.seq[:i] + [y] + ra.seq[i + 1:], b, fb, rb.seq[:j] + [x] + rb.seq[j + 1:])
+        for length in _SWAP_LENGTHS:
+            for i in range(len(ra.seq) - length + 1):
+                x = ra.seq[i:i + length]
+                for j in range(len(rb.seq) - length + 1):
+                    y = rb.seq[j:j + length]
+                    if y[0] not in near[x[0]] and y[-1] not in near[x[-1]]:
+                        continue
+                    fa, ya = self._best_piece(a, ra, i, i + length, y)
+                    fb, xb = self._best_piece(b, rb, j, j + length, x)
+                    yield (a, fa, ra.seq[:i] + ya + ra.seq[i + length:], b, fb, rb.seq[:j] + xb + rb.seq[j + length:])
+
+    def _best_piece(self, k: int, route: _Route, i: int, j: int, piece: list[int]) -> tuple[float, list[int]]:
+        """Flight of route k with rows i … j − 1 replaced by ``piece`` in its better order."""
+        options = (piece, piece[::-1]) if len(piece) > 1 else (piece,)
+        return min(((self.r.join(k, self._left(route, i), (p[0], p[-1], self.r.segment(k, p)), self._right(route, j)), p)
+                    for p in options), key=lambda item: item[0])
 
     def tail_exchanges(self, a: int, b: int):
         """Route a keeps its first i rows and takes route b's rows from j on, and vice versa
@@ -507,7 +520,7 @@ class _Search:
                 continue
             flown = [seq for seq in seqs if seq]
             self.load(flown + [[] for _ in range(self.slots - len(flown))])
-            if not all(self._reinsert(piece) for piece in self._pieces(taken, rng)):
+            if not all(self._reinsert(piece, best_key[0]) for piece in self._pieces(taken, rng)):
                 self.load(saved)
                 continue
             self.descend()
@@ -520,9 +533,14 @@ class _Search:
         self.load(best)
 
     def _ruined(self, rng: random.Random) -> set[int]:
-        """2–8 rows to take out: a stretch of the sweep order, or a row and its nearest rows."""
+        """2–8 rows to take out: a stretch of the sweep order, or a row and its nearest rows,
+        from a row of the latest-landing route half the time (only its landing sets the
+        mission time), else from any row."""
         rows, size = self.r.times.rows, rng.randint(2, 8)
-        seed = rng.randrange(rows)
+        if rng.random() < 0.5:
+            seed = rng.choice(max(self.plan, key=lambda route: route.land).seq)
+        else:
+            seed = rng.randrange(rows)
         if rng.random() < 0.5:
             return set(range(seed, min(rows, seed + size)))
         return {seed, *self.r.times.nearest[seed][:size - 1]}
@@ -540,9 +558,10 @@ class _Search:
         rng.shuffle(pieces)
         return pieces
 
-    def _reinsert(self, piece: list[int]) -> bool:
-        """Put ``piece`` (rows, in either order) where the resulting landing time is least (a
-        new UAV if allowed)."""
+    def _reinsert(self, piece: list[int], ceiling: float) -> bool:
+        """Put ``piece`` (rows, in either order) where it adds the least flight among the places
+        that keep the route's landing below ``ceiling``, else where the landing is least (a new
+        UAV if allowed)."""
         best = None
         for b in self._targets(-1):
             rb = self.plan[b]
@@ -553,8 +572,9 @@ class _Search:
                     seq = rb.seq[:g] + rows + rb.seq[g:]
                     if self.r.fits(b, flight):
                         land = self.r.land(b, flight, seq)
-                        if best is None or land < best[0]:
-                            best = (land, b, seq)
+                        value = (0, flight - rb.flight) if land < ceiling else (1, land)
+                        if best is None or value < best[0]:
+                            best = (value, b, seq)
         if best is None:
             return False
         self.plan[best[1]] = self.make(best[1], best[2])

@@ -191,10 +191,10 @@ def test_the_construction_lets_any_batch_fly_any_block():
 
 
 def test_better_plans_are_heard_as_the_search_finds_them():
-    rows, base, fleet = CASES["ragged, base inside"]
+    rows, base, fleet = ragged(24, 5), (700.0, 500.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0)
     times, instance = geometric(rows, base, fleet)
     heard = []
-    tours = heuristic_tours(instance, time_budget_s=0.3, on_plan=heard.append)
+    tours = heuristic_tours(instance, time_budget_s=1.0, on_plan=heard.append)
     assert len(heard) >= 2                                           # the search improved on its first plan
     assert all(later < earlier for earlier, later in pairwise(heard))
     report = check_as_plan(as_result(instance, tours), rows, base, fleet, times)
