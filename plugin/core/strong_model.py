@@ -58,8 +58,9 @@ MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14)."""
 HEURISTIC_SHARE = 0.15
 QUICK_SHARE = 0.02
-QUICK_MAX_S = 1.0
-"""Time for a first set-partitioning attempt against the heuristic's first plan."""
+QUICK_MAX_S = 0.3
+"""Time for a first set-partitioning attempt against the heuristic's first plan (the small
+instances it proves take milliseconds; the others would spend it all listing in vain)."""
 PARTITION_SHARE = 0.4
 PARTITION_MAX_S = 5.0
 """Time (share of the limit, at most seconds) for listing the tours that could beat the
@@ -67,8 +68,8 @@ heuristic plan (:mod:`.tour_partition`); a listing that needs more grows beyond 
 REGION_SHARE = 0.5
 """Share of the time left for re-solving the latest UAV's region (:mod:`.region_search`) when
 the listing gave up; the MILP, if the instance is small enough for it, gets the rest."""
-HEURISTIC_MAX_S = 3.0
-"""The heuristic's local search ends by then, so that a plan is known within 5 s at any limit."""
+HEURISTIC_MAX_S = 4.0
+"""The heuristic's local search ends by then, so that its best plan is known within 5 s at any limit."""
 _TOLERANCE = 1e-9
 
 
