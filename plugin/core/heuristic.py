@@ -54,7 +54,10 @@ _STALE_ROUNDS = 3
 """Ruin-and-recreate rounds without gain, per row, before the search stops early."""
 _THRESHOLD = 0.003
 """Ruin and recreate goes on from plans whose latest landing is at most 0.3 % above the best."""
-_NEAR = 8
+_SOURCES = 3
+"""Routes, latest landing first, that moves between routes start from (moves among the earlier
+ones only shorten routes that do not set the mission time)."""
+_NEAR = 10
 """Rows counted as near a row: moves between routes only create legs between near rows."""
 _MAX_BATCH_STATES = 4096
 """Largest number of (UAVs used per batch) states of :func:`_batch_splits`."""
@@ -404,8 +407,9 @@ class _Search:
         return None if best is None else (best_key, best)
 
     def between_routes(self) -> bool:
-        """Apply the best move out of the latest-landing route that improves; True if one did."""
-        order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)
+        """Apply the best improving move out of the latest-landing route, else out of the next
+        latest, up to the :data:`_SOURCES` latest; True if one was applied."""
+        order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)[:_SOURCES]
         for a in order:
             removals = self.removals(a)
             best = None
