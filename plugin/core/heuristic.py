@@ -780,26 +780,24 @@ def _repaired(routes: _Routes, slots: int, forced: int | None, deadline: float,
 def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
                     is_canceled: Callable[[], bool] = _never,
                     target_s: float = 0.0,
-                    on_plan: Callable[[float], None] | None = None) -> tuple[tuple[int, ...], ...] | None:
+                    on_plan: Callable[[float], None] | None = None,
+                    initial_tours: tuple[tuple[int, ...], ...] | None = None) -> tuple[tuple[int, ...], ...] | None:
     """A feasible plan for ``instance`` (one tour per slot, :mod:`.milp` numbering, () when a
     UAV stays home), or None when no block split, best-fit insertion or battery repair fits
     the batteries. ``time_budget_s`` bounds the local search (the construction always runs);
     it also stops once the mission time reaches ``target_s`` (pass a proven lower bound).
-    ``on_plan`` hears the mission time of each better plan as the search finds it.
+    ``on_plan`` hears the mission time of each better plan as the search finds it. Given
+    feasible ``initial_tours``, the search goes on from them instead, for the whole budget.
     Deterministic for a given instance and budget (seeded ruin and recreate)."""
     deadline = time.monotonic() + time_budget_s
     rng = random.Random(0)
     times = _Times(instance)
     routes = _Routes(instance, times)
     slots, forced = instance.slot_count, instance.uav_count
-    splits = _splits(routes, slots)
-    counts = sorted((m for m in splits if forced is None or m == forced), key=lambda m: splits[m][0])
-    starts = [splits[m][1] for m in counts[:_STARTS]]
-    if not starts:
-        fallback = _best_fit(routes, slots, forced)
-        if fallback is None:
-            fallback = _repaired(routes, slots, forced, time.monotonic() + time_budget_s / 2, is_canceled, rng)
-        starts = [fallback] if fallback is not None else []
+    if initial_tours is not None:
+        starts = [[[(node + 1) // 2 - 1 for node in tour[1:-1:2]] for tour in initial_tours]]
+    else:
+        starts = _starts(routes, slots, forced, time_budget_s, is_canceled, rng)
     if not starts:
         return None
     found, heard = None, [_INF]
@@ -814,6 +812,24 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
         search = _Search(routes, slots, forced, time.monotonic() + max(share, 0.0), is_canceled)
         search.load(seqs)
         search.run(rng, target=target_s, on_best=better_plan)
+        while initial_tours is not None and times.rows > 1 and not search.out_of_time() \
+                and search.key()[0] > target_s * (1 + _EPS):
+            search.run(rng, target=target_s, on_best=better_plan)      # past the stale limit: more rounds
         if found is None or _Search._better(search.key(), found.key()):
             found = search
     return tuple(routes.tour(k, route.seq) for k, route in enumerate(found.plan))
+
+
+def _starts(routes: _Routes, slots: int, forced: int | None, time_budget_s: float,
+            is_canceled: Callable[[], bool], rng: random.Random) -> list[list[list[int]]]:
+    """Plans to start the local search from: the block splits of the best few numbers of UAVs,
+    else best-fit insertion, else the battery repair; none when all fail."""
+    splits = _splits(routes, slots)
+    counts = sorted((m for m in splits if forced is None or m == forced), key=lambda m: splits[m][0])
+    starts = [splits[m][1] for m in counts[:_STARTS]]
+    if not starts:
+        fallback = _best_fit(routes, slots, forced)
+        if fallback is None:
+            fallback = _repaired(routes, slots, forced, time.monotonic() + time_budget_s / 2, is_canceled, rng)
+        starts = [fallback] if fallback is not None else []
+    return starts

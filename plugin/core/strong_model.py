@@ -34,7 +34,8 @@ over every tour that could beat the heuristic plan; only when those tours are to
 list within :data:`PARTITION_SHARE` of the time limit are the latest UAV's regions re-solved
 exactly (:mod:`.region_search`) and, for instances small enough, the MILP below run.
 Instances whose leg count exceeds :data:`MAX_LEGS` are not handed to the MILP (building and
-solving them would not finish in a useful time): they get the heuristic plan and its gap.
+solving them would not finish in a useful time): the heuristic's local search goes on from the
+best plan for the time left, and that plan comes back with its gap.
 """
 from __future__ import annotations
 
@@ -364,6 +365,11 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     if leg_count(instance) > MAX_LEGS or remaining <= 0.05:
         if start is None:
             return RoutingResult((), None, None, NO_SOLUTION, None)
+        if objective == "minmax" and remaining > 0.05:          # no MILP: the local search takes the time left
+            searched = heuristic_tours(instance, remaining - 0.05, is_canceled, target_s=lower,
+                                       on_plan=_news(instance, [start], lower, on_progress), initial_tours=start)
+            if instance.mission_time(searched) < instance.mission_time(start):
+                start = canonical_tours(instance, searched)
         return _result(instance, start, TIME_LIMIT, lower)
     solver.timeLimit = remaining
     ceiling = instance.mission_time(start) if start is not None and objective == "minmax" else None

@@ -199,3 +199,13 @@ def test_better_plans_are_heard_as_the_search_finds_them():
     assert all(later < earlier for earlier, later in pairwise(heard))
     report = check_as_plan(as_result(instance, tours), rows, base, fleet, times)
     assert report.ok and heard[-1] == pytest.approx(report.mission_time_s, rel=1e-9)
+
+
+def test_the_search_goes_on_from_given_tours():
+    rows, base, fleet = ragged(24, 5), (700.0, 500.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0)
+    times, instance = geometric(rows, base, fleet)
+    given = contiguous_tours(instance)                               # the back-and-forth block split
+    tours = heuristic_tours(instance, time_budget_s=0.5, initial_tours=given)
+    report = check_as_plan(as_result(instance, tours), rows, base, fleet, times)
+    assert report.ok, report.problems
+    assert report.mission_time_s < as_result(instance, given).objective_s - 1.0

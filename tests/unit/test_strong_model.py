@@ -126,8 +126,28 @@ def test_too_large_a_model_is_not_built(monkeypatch, milp_only):
         raise AssertionError("the MILP was built")
 
     monkeypatch.setattr(strong_model, "_StrongModel", refuse)
-    result = strong(instance)
+    result = strong(instance, time_limit_s=2.0)
     assert result.status == "time limit" and 0 < result.gap < 1
+
+
+def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_only):
+    *_, instance = unproven_instance()
+    monkeypatch.setattr(strong_model, "MAX_LEGS", 0)
+    calls = []
+
+    def recording(*args, **kwargs):
+        tours = heuristic_tours(*args, **kwargs)
+        calls.append((args[1], kwargs.get("initial_tours"), tours))
+        return tours
+
+    monkeypatch.setattr(strong_model, "heuristic_tours", recording)
+    result = strong(instance, time_limit_s=3.0)
+    budget, given, searched = calls[-1]
+    earlier = min(as_result(instance, tours).objective_s for _, _, tours in calls[:-1])
+    assert given is not None and as_result(instance, given).objective_s <= earlier + 1e-9   # the best plan so far
+    assert budget > 1.0                                              # of the 3 s, after the first 15 %
+    best = min(as_result(instance, given).objective_s, as_result(instance, searched).objective_s)
+    assert result.objective_s == pytest.approx(best, rel=1e-9)
 
 
 def test_canonical_order_is_never_slower_and_is_what_the_symmetry_cuts_want():
