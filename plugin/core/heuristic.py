@@ -119,6 +119,7 @@ class _Routes:
         self.times = times
         self.delays = [float(d) for d in instance.setup_delays]
         self.batteries = [float(b) for b in instance.batteries]
+        self.batches = instance.interchangeable_batches()
         self.penalty = 0.0
         """When > 0, batteries may be exceeded at this many seconds of landing time per second
         over (the repair phase); 0: every battery is a hard limit."""
@@ -609,20 +610,6 @@ def _block_splits(routes: _Routes, slots: int, order: list[int], batteries: bool
     return best, cut
 
 
-def _interchangeable(routes: _Routes, slots: int) -> list[list[int]]:
-    """Runs of consecutive slots with the same travel times, battery and setup delay (one
-    operator batch of identical UAVs), in launch order."""
-    runs: list[list[int]] = []
-    for k in range(slots):
-        last = runs[-1][-1] if runs else None
-        if last is not None and routes.times.group[k] == routes.times.group[last] \
-                and routes.batteries[k] == routes.batteries[last] and routes.delays[k] == routes.delays[last]:
-            runs[-1].append(k)
-        else:
-            runs.append([k])
-    return runs
-
-
 def _batch_splits(routes: _Routes, slots: int, order: list[int],
                   batteries: bool = True) -> dict[int, tuple[float, list[list[int]]]] | None:
     """Per number m of launched UAVs, the least latest landing of ``order`` cut into m
@@ -630,7 +617,7 @@ def _batch_splits(routes: _Routes, slots: int, order: list[int],
     batch flies which block is free, unlike :func:`_block_splits`), with the blocks per slot.
     A dynamic programme over (UAVs used per batch, rows covered); None when those states
     exceed :data:`_MAX_BATCH_STATES`."""
-    batches = _interchangeable(routes, slots)
+    batches = routes.batches
     sizes = [len(b) for b in batches]
     radix = np.cumprod([1] + [n + 1 for n in sizes[:-1]]).tolist()
     count = int(np.prod([n + 1 for n in sizes]))

@@ -101,6 +101,20 @@ class RoutingInstance:
         times = np.asarray(self.times)
         return [next(j for j in range(k + 1) if np.array_equal(times[j], times[k])) for k in range(self.slot_count)]
 
+    def interchangeable_batches(self) -> list[list[int]]:
+        """Runs of consecutive slots with the same travel times, battery and setup delay: UAVs
+        of one type launched in one operator batch, whose routes any plan may swap."""
+        leader = self.same_times_as()
+        batches: list[list[int]] = []
+        for k in range(self.slot_count):
+            last = batches[-1][-1] if batches else None
+            if last is not None and leader[k] == leader[last] and self.batteries[k] == self.batteries[last] \
+                    and self.setup_delays[k] == self.setup_delays[last]:
+                batches[-1].append(k)
+            else:
+                batches.append([k])
+        return batches
+
     def land_time(self, slot: int, tour: tuple[int, ...]) -> float:
         """T_k of eq. 6 for ``tour`` flown by ``slot``: setup delay plus flight; 0 if not launched."""
         if not tour:

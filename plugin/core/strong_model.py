@@ -106,13 +106,7 @@ def identical_runs(instance: RoutingInstance) -> list[list[int]]:
 
 def _batches(instance: RoutingInstance, run: list[int]) -> list[list[int]]:
     """The slots of ``run`` grouped by equal setup delay, in launch order."""
-    batches: list[list[int]] = []
-    for k in run:
-        if batches and instance.setup_delays[k] == instance.setup_delays[batches[-1][0]]:
-            batches[-1].append(k)
-        else:
-            batches.append([k])
-    return batches
+    return [batch for batch in instance.interchangeable_batches() if batch[0] in run]
 
 
 def _first_row(tour: tuple[int, ...]) -> int:

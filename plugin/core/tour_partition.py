@@ -85,12 +85,6 @@ def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
             for k, t in enumerate(tables)]
 
 
-def _same_batch(instance: RoutingInstance, leader: list[int], a: int, b: int) -> bool:
-    """Slots a and b are interchangeable: same travel times, battery and setup delay."""
-    return (leader[a] == leader[b] and instance.batteries[a] == instance.batteries[b]
-            and instance.setup_delays[a] == instance.setup_delays[b])
-
-
 def _lowest_row(mask: int) -> int:
     return (mask & -mask).bit_length() - 1
 
@@ -122,9 +116,8 @@ class _Master:
         problem += launched[0] == 1, "first_uav_launches"
         if instance.uav_count is not None:
             problem += pulp.lpSum(launched) == instance.uav_count, "forced_count"
-        leader = instance.same_times_as()
-        for a, b in pairwise(range(slots)):
-            if _same_batch(instance, leader, a, b):
+        for batch in instance.interchangeable_batches():
+            for a, b in pairwise(batch):
                 low_a = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[a].items()})
                 low_b = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[b].items()})
                 problem += low_b >= low_a + 1 - rows * (1 - launched[b]), f"batch_order_{a}"

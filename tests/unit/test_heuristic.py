@@ -209,3 +209,13 @@ def test_the_search_goes_on_from_given_tours():
     report = check_as_plan(as_result(instance, tours), rows, base, fleet, times)
     assert report.ok, report.problems
     assert report.mission_time_s < as_result(instance, given).objective_s - 1.0
+
+
+def test_interchangeable_batches_are_same_type_same_launch_runs():
+    fleet = Fleet((Uav("fast", 20.0, 900.0), Uav("fast", 20.0, 900.0), Uav("slow", 10.0, 1500.0),
+                   Uav("fast", 20.0, 900.0), Uav("fast", 20.0, 900.0), Uav("fast", 20.0, 600.0)), 2, 90.0)
+    _, instance = geometric(ragged(4, 1), (0.0, 0.0), fleet)
+    # launches (O = 2): 0 and 1 at 90 s, 2 and 3 at 180 s, 4 and 5 at 270 s; 5 has its own battery
+    assert instance.interchangeable_batches() == [[0, 1], [2], [3], [4], [5]]
+    _, uniform = geometric(ragged(4, 1), (0.0, 0.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0))
+    assert uniform.interchangeable_batches() == [[0, 1], [2, 3], [4]]
