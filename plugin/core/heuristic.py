@@ -501,8 +501,8 @@ class _Search:
 
     def run(self, rng: random.Random, until_feasible: bool = False, target: float = 0.0,
             on_best: Callable[[float], None] = lambda _: None) -> None:
-        """Descend, then ruin and recreate: take 2–8 neighbouring rows out of their routes, put
-        them back (:meth:`_pieces`) where the landing is least, descend again; go on from the
+        """Descend, then ruin and recreate: take 2–8 neighbouring rows out of their routes
+        (:meth:`_ruined`), put them back (:meth:`_pieces`, :meth:`_reinsert`), descend again; go on from the
         result if its latest landing is within :data:`_THRESHOLD` of the best one (a threshold
         acceptance that lets the search leave a local optimum), and keep the best plan seen.
         Stops at the deadline, after :data:`_STALE_ROUNDS` rounds per row without a new best,
