@@ -768,13 +768,15 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
                     is_canceled: Callable[[], bool] = _never,
                     target_s: float = 0.0,
                     on_plan: Callable[[float], None] | None = None,
-                    initial_tours: tuple[tuple[int, ...], ...] | None = None) -> tuple[tuple[int, ...], ...] | None:
+                    initial_tours: tuple[tuple[int, ...], ...] | None = None,
+                    persist: bool = False) -> tuple[tuple[int, ...], ...] | None:
     """A feasible plan for ``instance`` (one tour per slot, :mod:`.milp` numbering, () when a
     UAV stays home), or None when no block split, best-fit insertion or battery repair fits
     the batteries. ``time_budget_s`` bounds the local search (the construction always runs);
     it also stops once the mission time reaches ``target_s`` (pass a proven lower bound).
     ``on_plan`` hears the mission time of each better plan as the search finds it. Given
-    feasible ``initial_tours``, the search goes on from them instead, for the whole budget.
+    feasible ``initial_tours``, the search goes on from them instead. With ``persist`` it
+    goes on past the rounds without gain that end it otherwise, to the end of the budget.
     Deterministic for a given instance and budget (seeded ruin and recreate)."""
     deadline = time.monotonic() + time_budget_s
     rng = random.Random(0)
@@ -799,8 +801,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
         search = _Search(routes, slots, forced, time.monotonic() + max(share, 0.0), is_canceled)
         search.load(seqs)
         search.run(rng, target=target_s, on_best=better_plan)
-        while initial_tours is not None and times.rows > 1 and not search.out_of_time() \
-                and search.key()[0] > target_s * (1 + _EPS):
+        while persist and times.rows > 1 and not search.out_of_time() and search.key()[0] > target_s * (1 + _EPS):
             search.run(rng, target=target_s, on_best=better_plan)      # past the stale limit: more rounds
         if found is None or _Search._better(search.key(), found.key()):
             found = search

@@ -68,7 +68,11 @@ PARTITION_MAX_S = 5.0
 heuristic plan (:mod:`.tour_partition`); a listing that needs more grows beyond memory anyway."""
 REGION_SHARE = 0.5
 """Share of the time left for re-solving the latest UAV's region (:mod:`.region_search`) when
-the listing gave up; the MILP, if the instance is small enough for it, gets the rest."""
+the listing gave up and the instance is small enough for the MILP."""
+SEARCH_SHARE = 0.5
+"""Most of the time left after that for the heuristic's local search, going on from the best
+plan until it stops gaining, before the MILP; on instances too large for the MILP it gets all
+of the time left."""
 HEURISTIC_MAX_S = 4.0
 """The heuristic's local search ends by then, so that its best plan is known within 5 s at any limit."""
 _TOLERANCE = 1e-9
@@ -351,19 +355,19 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
         if exact is not None:
             return _with_bound(instance, exact, lower)
         if start is not None:
-            hear = None if on_progress is None else (lambda best: on_progress(best, lower))
+            milp = leg_count(instance) <= MAX_LEGS
+            if milp:
+                hear = None if on_progress is None else (lambda best: on_progress(best, lower))
+                remaining = time_limit_s - (time.monotonic() - started)
+                start = canonical_tours(instance, improve_regions(
+                    instance, start, solver_name, time.monotonic() + REGION_SHARE * remaining, is_canceled, hear))
             remaining = time_limit_s - (time.monotonic() - started)
-            start = canonical_tours(instance, improve_regions(
-                instance, start, solver_name, time.monotonic() + REGION_SHARE * remaining, is_canceled, hear))
+            start = _searched_on(instance, start, (SEARCH_SHARE if milp else 1.0) * remaining - 0.05,
+                                 is_canceled, lower, on_progress, persist=not milp)
     remaining = time_limit_s - (time.monotonic() - started)
     if leg_count(instance) > MAX_LEGS or remaining <= 0.05:
         if start is None:
             return RoutingResult((), None, None, NO_SOLUTION, None)
-        if objective == "minmax" and remaining > 0.05:          # no MILP: the local search takes the time left
-            searched = heuristic_tours(instance, remaining - 0.05, is_canceled, target_s=lower,
-                                       on_plan=_news(instance, [start], lower, on_progress), initial_tours=start)
-            if instance.mission_time(searched) < instance.mission_time(start):
-                start = canonical_tours(instance, searched)
         return _result(instance, start, TIME_LIMIT, lower)
     solver.timeLimit = remaining
     ceiling = instance.mission_time(start) if start is not None and objective == "minmax" else None
@@ -397,6 +401,20 @@ def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float
         on_progress(instance.mission_time(first), lower)
     return solve_by_partition(instance, first, solver_name,
                               time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
+
+
+def _searched_on(instance: RoutingInstance, start: tuple[tuple[int, ...], ...], seconds: float,
+                 is_canceled: Callable[[], bool], lower: float, on_progress: ProgressHook | None,
+                 persist: bool) -> tuple[tuple[int, ...], ...]:
+    """``start``, or the plan the heuristic's local search reaches from it within ``seconds``
+    (all of them with ``persist``, else until it stops gaining) when that is quicker."""
+    if seconds <= 0:
+        return start
+    searched = heuristic_tours(instance, seconds, is_canceled, target_s=lower,
+                               on_plan=_news(instance, [start], lower, on_progress), initial_tours=start,
+                               persist=persist)
+    return canonical_tours(instance, searched) if instance.mission_time(searched) < instance.mission_time(start) \
+        else start
 
 
 def _news(instance: RoutingInstance, known: list, lower: float,

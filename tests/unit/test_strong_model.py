@@ -137,15 +137,15 @@ def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_o
 
     def recording(*args, **kwargs):
         tours = heuristic_tours(*args, **kwargs)
-        calls.append((args[1], kwargs.get("initial_tours"), tours))
+        calls.append((args[1], kwargs.get("initial_tours"), tours, kwargs.get("persist")))
         return tours
 
     monkeypatch.setattr(strong_model, "heuristic_tours", recording)
     result = strong(instance, time_limit_s=3.0)
-    budget, given, searched = calls[-1]
-    earlier = min(as_result(instance, tours).objective_s for _, _, tours in calls[:-1])
+    budget, given, searched, persist = calls[-1]
+    earlier = min(as_result(instance, tours).objective_s for _, _, tours, _ in calls[:-1])
     assert given is not None and as_result(instance, given).objective_s <= earlier + 1e-9   # the best plan so far
-    assert budget > 1.0                                              # of the 3 s, after the first 15 %
+    assert budget > 1.0 and persist                                  # all of the 3 s left after the first 15 %
     best = min(as_result(instance, given).objective_s, as_result(instance, searched).objective_s)
     assert result.objective_s == pytest.approx(best, rel=1e-9)
 
