@@ -31,11 +31,13 @@ only on a launched UAV; z_{k+1} ≤ z_k and z_1 = 1 (UAV k is the k-th launched,
 heuristic plan already meets the bound it is returned as proven optimal without a solve. With
 the min-max objective it first tries the exact set partitioning of :mod:`.tour_partition`
 over every tour that could beat the heuristic plan; only when those tours are too many to
-list within :data:`PARTITION_SHARE` of the time limit are the latest UAV's regions re-solved
-exactly (:mod:`.region_search`) and, for instances small enough, the MILP below run.
-Instances whose leg count exceeds :data:`MAX_LEGS` are not handed to the MILP (building and
-solving them would not finish in a useful time): the heuristic's local search goes on from the
-best plan for the time left, and that plan comes back with its gap.
+list within :data:`PARTITION_SHARE` of the time limit does it go on: on instances small
+enough for the MILP below, the latest UAV's regions are re-solved exactly
+(:mod:`.region_search`), the heuristic's local search goes on from the best plan while it
+gains, and the MILP takes the time left. Instances whose leg count exceeds :data:`MAX_LEGS`
+are not handed to the MILP (building and solving them would not finish in a useful time): the
+local search goes on from the best plan for all the time left, and that plan comes back with
+its gap.
 """
 from __future__ import annotations
 
