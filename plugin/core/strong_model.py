@@ -350,6 +350,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
             on_progress(instance.mission_time(start), lower)
         if objective == "minmax" and instance.mission_time(start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
             return _result(instance, start, OPTIMAL, lower)
+    milp = leg_count(instance) <= MAX_LEGS
     if objective == "minmax":
         listing = min(PARTITION_SHARE * time_limit_s, PARTITION_MAX_S)
         exact = solve_by_partition(instance, start, solver_name, time.monotonic() + listing,
@@ -357,7 +358,6 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
         if exact is not None:
             return _with_bound(instance, exact, lower)
         if start is not None:
-            milp = leg_count(instance) <= MAX_LEGS
             if milp:
                 hear = None if on_progress is None else (lambda best: on_progress(best, lower))
                 remaining = time_limit_s - (time.monotonic() - started)
@@ -367,7 +367,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
             start = _searched_on(instance, start, (SEARCH_SHARE if milp else 1.0) * remaining - 0.05,
                                  is_canceled, lower, on_progress, persist=not milp)
     remaining = time_limit_s - (time.monotonic() - started)
-    if leg_count(instance) > MAX_LEGS or remaining <= 0.05:
+    if not milp or remaining <= 0.05:
         if start is None:
             return RoutingResult((), None, None, NO_SOLUTION, None)
         return _result(instance, start, TIME_LIMIT, lower)
