@@ -32,7 +32,7 @@ MAX_ROWS = 62
 """Sets of rows are int64 bit masks."""
 _ROUNDING = 1e-12
 _CHUNK = 500_000
-"""Sets × rows extended at once (a temporary of 4× as many floats)."""
+"""Sets × rows² extended at once (a temporary of 4× as many floats)."""
 
 
 class TooManyTours(Exception):
@@ -96,16 +96,19 @@ def _layer_after(masks: np.ndarray, best: np.ndarray, legs: _Legs, cap: float, m
     rows = best.shape[1]
     flat = best.reshape(len(masks), 2 * rows)
     grown, last, values = [], [], []
-    for q in range(rows):
+    bits = np.arange(rows)
+    size = max(1, _CHUNK // (rows * rows))
+    for begin in range(0, len(masks), size):
         if should_stop():
             raise TooManyTours()
-        lacking = np.nonzero(((masks >> q) & 1) == 0)[0]
-        reach = np.concatenate([(flat[part][:, :, None] + legs.step[None, :, q, :]).min(axis=1)   # (n', 2)
-                                for part in np.array_split(lacking, 1 + len(lacking) * rows // _CHUNK)])
-        alive = (reach + legs.to_base[q]).min(axis=1) <= cap
-        grown.append(masks[lacking[alive]] | (1 << q))
-        last.append(np.full(int(alive.sum()), q))
-        values.append(reach[alive])
+        chunk = slice(begin, begin + size)
+        reach = (flat[chunk][:, :, None, None] + legs.step[None]).min(axis=1)           # (c, R, 2)
+        reach[((masks[chunk][:, None] >> bits) & 1).astype(bool)] = np.inf            # rows already in the set
+        alive = (reach + legs.to_base[None]).min(axis=2) <= cap                       # (c, R)
+        sets, added = np.nonzero(alive)
+        grown.append(masks[chunk][sets] | (np.int64(1) << added))
+        last.append(added)
+        values.append(reach[sets, added])
     union, where = np.unique(np.concatenate(grown), return_inverse=True)
     if len(union) * rows * 2 > max_states:
         raise TooManyTours()

@@ -42,6 +42,10 @@ BUILD_RATE = 250_000
 """Row memberships (non-zeros of the master) PuLP and HiGHS take in per second, about, on the
 2-core machines of bench/: a master that would take longer to build than the time left is
 not built (building it cannot be interrupted)."""
+MAX_MEMBERSHIPS = 500_000
+"""Largest master built at all, in row memberships: HiGHS does not stop at its time limit inside
+the root LP of a master much larger than this (tri-25-o4 of bench/, 3.2 million memberships,
+ran 96 s on a 50 s limit), while the largest masters that prove in bench/ hold about 150 000."""
 _STRICT = 1e-9
 
 
@@ -83,6 +87,23 @@ def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
     tables = [t.at_least(rows - (sum(most) - most[k])) for k, t in enumerate(tables)]
     return [[_Column(k, mask, flight) for mask, flight in zip(t.masks.tolist(), t.flights.tolist())]
             for k, t in enumerate(tables)]
+
+
+def _can_cover(columns: list[list[_Column]], rows: int) -> bool:
+    """Whether the master could have a solution at all: the first slot has a set to fly and
+    every row is in some set."""
+    union = 0
+    for own in columns:
+        for column in own:
+            union |= column.mask
+    return bool(columns and columns[0]) and union == (1 << rows) - 1
+
+
+def _no_better_plan(known: tuple[tuple[int, ...], ...] | None, ceiling: float | None) -> RoutingResult:
+    """An infeasible master: the ``known`` plan is optimal, or with none, no plan exists."""
+    if known is None:
+        return RoutingResult((), None, None, INFEASIBLE, None)
+    return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
 
 
 def _lowest_row(mask: int) -> int:
@@ -140,7 +161,8 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     """The min-max optimum of ``instance`` (or the ``known`` plan, proven optimal), or a plan
     and bound when the master stops at its time limit; None when the sets of rows that could
     beat ``known`` are too many to list by ``enumeration_deadline`` (:data:`MAX_TABLE_STATES`)
-    or to build into a master within ``time_limit_s`` (:data:`BUILD_RATE`).
+    or to build into a master within ``time_limit_s`` (:data:`BUILD_RATE`) or at all
+    (:data:`MAX_MEMBERSHIPS`).
     Raises :class:`.SolveCancelled` once ``is_canceled()`` turns true."""
     started = time.monotonic()
     ceiling = None if known is None else instance.mission_time(known)
@@ -150,17 +172,19 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
         if is_canceled():
             raise SolveCancelled() from None
         return None
+    if not _can_cover(columns, row_count(instance.node_count)):
+        return _no_better_plan(known, ceiling)
     memberships = sum(column.mask.bit_count() for own in columns for column in own)
-    if memberships > BUILD_RATE * (time_limit_s - (time.monotonic() - started)):
+    if memberships > min(MAX_MEMBERSHIPS, BUILD_RATE * (time_limit_s - (time.monotonic() - started))):
         return None
     master = _Master(instance, columns)
     remaining = max(time_limit_s - (time.monotonic() - started), 0.05)
     outcome = solve(master.problem, make_solver(solver_name, remaining, mip_gap, is_canceled, on_progress,
                                                 presolve=False))
-    if outcome.status in (INFEASIBLE, NO_SOLUTION) and known is None:
-        return RoutingResult((), None, None, outcome.status, None)
-    if outcome.status == INFEASIBLE:                      # nothing beats the known plan
-        return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
+    if outcome.status == INFEASIBLE:
+        return _no_better_plan(known, ceiling)
+    if outcome.status == NO_SOLUTION and known is None:
+        return RoutingResult((), None, None, NO_SOLUTION, None)
     if outcome.status == NO_SOLUTION:
         bound = None if outcome.bound is None else min(outcome.bound, ceiling)
         return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)

@@ -132,17 +132,45 @@ def test_too_many_sets_leave_the_instance_to_the_milp(monkeypatch):
     assert check_as_plan(result, rows, base, fleet, times).ok
 
 
-def test_a_master_too_large_to_build_in_the_time_left_is_not_built(monkeypatch):
-    rows, base, fleet = SMALL["ragged, base inside"]
-    _, instance = geometric(rows, base, fleet)
-    assert partition(instance, time_limit_s=20.0) is not None
-
+def refuse_to_build(monkeypatch):
     def refuse(*args, **kwargs):
         raise AssertionError("the master was built")
 
     monkeypatch.setattr(tour_partition, "_Master", refuse)
-    monkeypatch.setattr(tour_partition, "BUILD_RATE", 1)           # one row membership per second
+
+
+@pytest.mark.parametrize("limit", ["BUILD_RATE", "MAX_MEMBERSHIPS"])
+def test_a_master_too_large_to_build_in_the_time_left_or_at_all_is_not_built(monkeypatch, limit):
+    rows, base, fleet = SMALL["ragged, base inside"]
+    _, instance = geometric(rows, base, fleet)
+    assert partition(instance, time_limit_s=20.0) is not None
+    refuse_to_build(monkeypatch)
+    monkeypatch.setattr(tour_partition, limit, 1)        # one row membership (per second)
     assert partition(instance, time_limit_s=20.0) is None
+
+
+def test_sets_that_cannot_cover_every_row_prove_the_known_plan_without_a_master(monkeypatch):
+    # one UAV: the only set that could beat a plan is all the rows, flown quicker than the best tour over them
+    rows, base, _ = SMALL["ragged, 3 UAVs"]
+    fleet = Fleet.uniform(1, 12.0, 5000.0, 1, 60.0)
+    times, instance = geometric(rows, base, fleet)
+    best = partition(instance)
+    assert best.status == "optimal"
+    refuse_to_build(monkeypatch)
+    again = partition(instance, best.tours)
+    assert again.status == "optimal" and again.tours == best.tours and again.lower_bound_s == again.objective_s
+    route = best.tours[0]
+    assert again.objective_s == pytest.approx(
+        60.0 + sum(times[0, a, b] for a, b in zip(route, route[1:])), rel=1e-9)
+
+
+def test_a_row_no_uav_can_fly_proves_infeasibility_without_a_master(monkeypatch):
+    times = np.zeros((2, 5, 5))                          # row 2 alone takes 1000 s, the batteries allow 900
+    for r, seconds in enumerate((100.0, 1000.0)):
+        times[:, 2 * r + 1, 2 * r + 2] = times[:, 2 * r + 2, 2 * r + 1] = seconds
+    instance = RoutingInstance(times, np.zeros(2), np.full(2, 900.0))
+    refuse_to_build(monkeypatch)
+    assert partition(instance).status == "infeasible"
 
 
 def test_the_strong_model_proves_twelve_rows_and_four_uavs_by_partition(monkeypatch):
