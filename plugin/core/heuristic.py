@@ -15,7 +15,8 @@ batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`
    UAV, for every m ≤ M (or the forced m), by dynamic programming on "first j rows covered,
    so many UAVs of each operator batch used" minimising the latest landing (which batch flies
    which block is free: the last batch, launched latest, takes the rows nearest the base,
-   wherever they are in the sweep); a best-fit insertion when no block split fits the batteries.
+   wherever they are in the sweep); the search starts from the split of the best m, or from
+   a best-fit insertion when no block split fits the batteries.
 2. Local search on the true times, each accepted move lowering the larger of the two landing
    times it changes (or, at equal larger one, their sum), so the sorted vector of landing
    times falls lexicographically and the search ends: relocate a block of 1–3 rows to another
@@ -23,7 +24,11 @@ batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`
    of two routes of identical UAVs, or-opt and 2-opt inside a route (direction flips come free
    with every evaluation). Moves between routes only create legs between near rows (a
    granular neighbourhood), and a pair of routes found without an improving move is not
-   searched again until one of them changes. Then ruin and recreate (take 2–8 neighbouring
+   searched again until one of them changes. When a route flies (nearly) its whole battery,
+   the plan is then compacted: moves between any two routes that lower their total flight,
+   no landing rising to the latest one, so that the next descent finds room for the latest
+   routes' rows (with tight batteries the mission time is a packing of the batteries, and
+   spare flight anywhere is what lowers it). Then ruin and recreate (take 2–8 neighbouring
    rows out, often around the latest route, and put them back one by one or in pairs where
    they add the least flight without landing after the best plan's mission time; descend
    again; threshold acceptance) while time allows.
@@ -48,8 +53,6 @@ _EPS = 1e-9
 _SEGMENT_LENGTHS = (1, 2, 3)
 _SWAP_LENGTHS = (1, 2)
 _REPAIR_PENALTY = 1e6
-_STARTS = 3
-"""Numbers of UAVs whose block split starts a local search (the best few by their DP value)."""
 _STALE_ROUNDS = 3
 """Ruin-and-recreate rounds without gain, per row, before the search stops early."""
 _THRESHOLD = 0.003
@@ -60,6 +63,11 @@ ones only shorten routes that do not set the mission time)."""
 _NEAR = 10
 """Rows counted as near a row: moves between routes only create legs between near rows."""
 _MAX_BATCH_STATES = 4096
+_BOUND_SHARE = 0.98
+"""A route flying this share of its battery or more is battery-bound (:meth:`_Search.compact`)."""
+_CEILING_MARGIN = 0.005
+"""While compacting, no landing may rise within this share of the latest one (more routes
+landing together at the mission time would leave the next descent unable to lower it)."""
 """Largest number of (UAVs used per batch) states of :func:`_batch_splits`."""
 
 
@@ -101,6 +109,8 @@ class _Times:
             self.link.append(own[last[:, :, None, None], first[None, None, :, :]].tolist())
         self.after = ((1,), (0,)) if instance.avoid_diagonals else ((0, 1), (0, 1))
         """Directions the next row may take after a row flown in direction o."""
+        self.alternate = bool(instance.avoid_diagonals)
+        """Whether consecutive rows alternate direction (``after`` as a flag, for the hot paths)."""
         closeness = np.array(self.link[0]).min(axis=(1, 3))           # (R, R) least leg from row to row
         np.fill_diagonal(closeness, np.inf)
         self.nearest = np.argsort(closeness, axis=1)[:, :_NEAR].tolist()
@@ -110,6 +120,23 @@ class _Times:
 
 State = tuple[float, float]
 """Least time so far with the current row flown forward / reversed."""
+
+
+def _arrive(alternate: bool, s0: float, s1: float, from0: list, from1: list) -> State:
+    """Least time into the next row in each direction, from a row left in state (s0, s1):
+    ``from0[p]`` / ``from1[p]`` is the leg to the next row's pass p after a pass 0 / 1
+    (with ``alternate``, eqs. 13–14, a pass 0 is only followed by a pass 1 and vice versa)."""
+    if alternate:
+        return s1 + from1[0], s0 + from0[1]
+    return min(s0 + from0[0], s1 + from1[0]), min(s0 + from0[1], s1 + from1[1])
+
+
+def _depart(alternate: bool, to0: list, to1: list, n0: float, n1: float) -> State:
+    """Least time from the end of a row in each direction o through the next row, whose
+    suffix state is (n0, n1): ``to0[p]`` / ``to1[p]`` the leg from pass 0 / 1 to its pass p."""
+    if alternate:
+        return to0[1] + n1, to1[0] + n0
+    return min(to0[0] + n0, to0[1] + n1), min(to1[0] + n0, to1[1] + n1)
 
 
 class _Routes:
@@ -128,50 +155,46 @@ class _Routes:
     def prefix(self, k: int, seq: list[int]) -> list[State]:
         """P[i][o]: base → rows seq[0..i], row i in direction o, its row time included."""
         g = self.times.group[k]
-        enter, row, link, after = self.times.enter[g], self.times.row[g], self.times.link[g], self.times.after
-        out: list[State] = []
-        for i, r in enumerate(seq):
-            if i == 0:
-                out.append((enter[r][0] + row[r][0], enter[r][1] + row[r][1]))
-                continue
-            q, best = seq[i - 1], [_INF, _INF]
-            for o in (0, 1):
-                for p in after[o]:
-                    value = out[-1][o] + link[q][o][r][p]
-                    best[p] = min(best[p], value)
-            out.append((best[0] + row[r][0], best[1] + row[r][1]))
+        enter, row, link, alternate = self.times.enter[g], self.times.row[g], self.times.link[g], self.times.alternate
+        if not seq:
+            return []
+        r = seq[0]
+        s0, s1 = enter[r][0] + row[r][0], enter[r][1] + row[r][1]
+        out: list[State] = [(s0, s1)]
+        for q, r in zip(seq, seq[1:]):
+            a0, a1 = _arrive(alternate, s0, s1, link[q][0][r], link[q][1][r])
+            s0, s1 = a0 + row[r][0], a1 + row[r][1]
+            out.append((s0, s1))
         return out
 
     def suffix(self, k: int, seq: list[int]) -> list[State]:
         """S[i][o]: rows seq[i..] → base, row i in direction o, its row time included."""
         g = self.times.group[k]
-        back, row, link, after = self.times.back[g], self.times.row[g], self.times.link[g], self.times.after
-        out: list[State] = [(0.0, 0.0)] * len(seq)
-        for i in range(len(seq) - 1, -1, -1):
+        back, row, link, alternate = self.times.back[g], self.times.row[g], self.times.link[g], self.times.alternate
+        if not seq:
+            return []
+        r = seq[-1]
+        n0, n1 = row[r][0] + back[r][0], row[r][1] + back[r][1]
+        out: list[State] = [(n0, n1)]
+        for i in range(len(seq) - 2, -1, -1):
             r = seq[i]
-            if i == len(seq) - 1:
-                out[i] = (row[r][0] + back[r][0], row[r][1] + back[r][1])
-                continue
-            q, nxt = seq[i + 1], out[i + 1]
-            out[i] = tuple(row[r][o] + min(link[r][o][q][p] + nxt[p] for p in after[o]) for o in (0, 1))
+            d0, d1 = _depart(alternate, link[r][0][seq[i + 1]], link[r][1][seq[i + 1]], n0, n1)
+            n0, n1 = row[r][0] + d0, row[r][1] + d1
+            out.append((n0, n1))
+        out.reverse()
         return out
 
     def segment(self, k: int, seq: list[int]) -> tuple[tuple[float, float], tuple[float, float]]:
         """M[a][b]: fly ``seq`` with its first row in direction a and its last in direction b."""
         g = self.times.group[k]
-        row, link, after = self.times.row[g], self.times.link[g], self.times.after
-        matrix = []
-        for a in (0, 1):
-            state = [_INF, _INF]
-            state[a] = row[seq[0]][a]
-            for q, r in zip(seq, seq[1:]):
-                nxt = [_INF, _INF]
-                for o in (0, 1):
-                    for p in after[o]:
-                        value = state[o] + link[q][o][r][p] + row[r][p]
-                        nxt[p] = min(nxt[p], value)
-                state = nxt
-            matrix.append((state[0], state[1]))
+        row, link, alternate = self.times.row[g], self.times.link[g], self.times.alternate
+        first = row[seq[0]]
+        matrix = [(first[0], _INF), (_INF, first[1])]
+        for q, r in zip(seq, seq[1:]):
+            from0, from1, along = link[q][0][r], link[q][1][r], row[r]
+            for a in (0, 1):
+                a0, a1 = _arrive(alternate, *matrix[a], from0, from1)
+                matrix[a] = (a0 + along[0], a1 + along[1])
         return matrix[0], matrix[1]
 
     def join(self, k: int, left, middle, right) -> float:
@@ -182,30 +205,31 @@ class _Routes:
         segment matrix) or None. An empty route flies 0.
         """
         g = self.times.group[k]
-        enter, back, link, after = self.times.enter[g], self.times.back[g], self.times.link[g], self.times.after
+        enter, back, link, alternate = self.times.enter[g], self.times.back[g], self.times.link[g], self.times.alternate
         if middle is None:
             if left is None and right is None:
                 return 0.0
             if left is None:
-                q, state = right
-                return min(enter[q][0] + state[0], enter[q][1] + state[1])
-            r, state = left
+                q, (n0, n1) = right
+                return min(enter[q][0] + n0, enter[q][1] + n1)
+            r, (s0, s1) = left
             if right is None:
-                return min(state[0] + back[r][0], state[1] + back[r][1])
-            q, nxt = right
-            return min(state[o] + link[r][o][q][p] + nxt[p] for o in (0, 1) for p in after[o])
-        first, last, matrix = middle
+                return min(s0 + back[r][0], s1 + back[r][1])
+            q, (n0, n1) = right
+            a0, a1 = _arrive(alternate, s0, s1, link[r][0][q], link[r][1][q])
+            return min(a0 + n0, a1 + n1)
+        first, last, (m0, m1) = middle
         if left is None:
-            into = (enter[first][0], enter[first][1])
+            i0, i1 = enter[first]
         else:
-            r, state = left
-            into = tuple(min(state[o] + link[r][o][first][p] for o in (0, 1) if p in after[o]) for p in (0, 1))
+            r, (s0, s1) = left
+            i0, i1 = _arrive(alternate, s0, s1, link[r][0][first], link[r][1][first])
         if right is None:
-            out = (back[last][0], back[last][1])
+            o0, o1 = back[last]
         else:
-            q, nxt = right
-            out = tuple(min(link[last][o][q][p] + nxt[p] for p in after[o]) for o in (0, 1))
-        return min(into[a] + matrix[a][b] + out[b] for a in (0, 1) for b in (0, 1))
+            q, (n0, n1) = right
+            o0, o1 = _depart(alternate, link[last][0][q], link[last][1][q], n0, n1)
+        return min(i0 + m0[0] + o0, i0 + m0[1] + o1, i1 + m1[0] + o0, i1 + m1[1] + o1)
 
     def flight(self, k: int, seq: list[int]) -> float:
         return self.join(k, None, None, (seq[0], self.suffix(k, seq)[0])) if seq else 0.0
@@ -264,11 +288,14 @@ class _Search:
         self.deadline = deadline
         self.is_canceled = is_canceled
         self.plan: list[_Route] = []
-        self.settled: set[tuple[int, tuple[int, ...], int, tuple[int, ...]]] = set()
-        """(a, rows of a, b, rows of b) known to have no improving move out of a involving b:
+        self.settled: set[tuple[int, tuple[int, ...], int, tuple[int, ...], float | None]] = set()
+        """(a, rows of a, b, rows of b, ceiling) known to have no improving move out of a involving b:
         a move's value depends on those two routes only, so the pair stays settled."""
         self.tight: set[tuple[int, tuple[int, ...]]] = set()
         """(times group, rows) of routes no or-opt or 2-opt move shortens."""
+        self.ceiling: float | None = None
+        """While compacting (:meth:`compact`): the latest landing any route may reach; moves then
+        need only lower the sum of the two landing times."""
 
     def load(self, seqs: list[list[int]]) -> None:
         self.plan = [self.make(k, seq) for k, seq in enumerate(seqs)]
@@ -300,7 +327,11 @@ class _Search:
         if not (self.r.fits(a, fa) and self.r.fits(b, fb)):
             return None
         la, lb = self.r.land(a, fa, sa), self.r.land(b, fb, sb)
-        return max(la, lb), la + lb
+        if self.ceiling is None:
+            return max(la, lb), la + lb
+        if not sa or not sb or max(la, lb) > self.ceiling:
+            return None
+        return 0.0, la + lb
 
     @staticmethod
     def _left(route: _Route, i: int):
@@ -390,10 +421,10 @@ class _Search:
         """The best move out of route a involving route b that lowers their (max, sum) of
         landing times, or None; pairs of routes already found without one are skipped."""
         ra, rb = self.plan[a], self.plan[b]
-        pair = (a, tuple(ra.seq), b, tuple(rb.seq))
+        pair = (a, tuple(ra.seq), b, tuple(rb.seq), self.ceiling)
         if pair in self.settled:
             return None
-        old = (max(ra.land, rb.land), ra.land + rb.land)
+        old = (max(ra.land, rb.land) if self.ceiling is None else 0.0, ra.land + rb.land)
         moves = [self.relocations(a, b, removals)]
         if rb.seq:
             moves += [self.swaps(a, b), self.tail_exchanges(a, b)]
@@ -409,8 +440,10 @@ class _Search:
 
     def between_routes(self) -> bool:
         """Apply the best improving move out of the latest-landing route, else out of the next
-        latest, up to the :data:`_SOURCES` latest; True if one was applied."""
-        order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)[:_SOURCES]
+        latest, up to the :data:`_SOURCES` latest (any route while compacting); True if one was applied."""
+        order = sorted((k for k, route in enumerate(self.plan) if route.seq), key=lambda k: -self.plan[k].land)
+        if self.ceiling is None:
+            order = order[:_SOURCES]
         for a in order:
             removals = self.removals(a)
             best = None
@@ -491,10 +524,36 @@ class _Search:
         return None
 
     def descend(self) -> None:
+        """Local search to a local optimum, then :meth:`compact` and again while that gains."""
+        while not self.out_of_time():
+            self._descend_once()
+            before = self.key()
+            if not self.compact():
+                return
+            self._descend_once()
+            if not self._better(self.key(), before):
+                return
+
+    def _descend_once(self) -> None:
         while not self.out_of_time():
             inside = self.within_routes()
             if not self.between_routes() and not inside:
                 return
+
+    def compact(self) -> bool:
+        """Lower the total flight without any landing passing the latest one (moves between any
+        two routes; none empties a route): slack for the next descent to take rows from the
+        latest routes into. True if it lowered the total."""
+        if not any(route.flight >= _BOUND_SHARE * self.r.batteries[k] for k, route in enumerate(self.plan)):
+            return False
+        self.ceiling = self.key()[0] * (1 - _CEILING_MARGIN)
+        moved = False
+        try:
+            while not self.out_of_time() and self.between_routes():
+                moved = True
+        finally:
+            self.ceiling = None
+        return moved
 
     def feasible(self) -> bool:
         return all(self.r.within_battery(k, route.flight) for k, route in enumerate(self.plan))
@@ -784,40 +843,35 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     routes = _Routes(instance, times)
     slots, forced = instance.slot_count, instance.uav_count
     if initial_tours is not None:
-        starts = [[[(node + 1) // 2 - 1 for node in tour[1:-1:2]] for tour in initial_tours]]
+        seqs = [[(node + 1) // 2 - 1 for node in tour[1:-1:2]] for tour in initial_tours]
     else:
-        starts = _starts(routes, slots, forced, time_budget_s, is_canceled, rng)
-    if not starts:
+        seqs = _start(routes, slots, forced, time_budget_s, is_canceled, rng)
+    if seqs is None:
         return None
-    found, heard = None, [_INF]
+    heard = [_INF]
 
     def better_plan(mission: float) -> None:
         if on_plan is not None and mission < heard[0] * (1 - _EPS):
             heard[0] = mission
             on_plan(mission)
 
-    for index, seqs in enumerate(starts):
-        share = (deadline - time.monotonic()) / (len(starts) - index)
-        search = _Search(routes, slots, forced, time.monotonic() + max(share, 0.0), is_canceled)
-        search.load(seqs)
-        search.run(rng, target=target_s, on_best=better_plan)
-        while persist and times.rows > 1 and not search.out_of_time() and search.key()[0] > target_s * (1 + _EPS):
-            search.run(rng, target=target_s, on_best=better_plan)      # past the stale limit: more rounds
-        if found is None or _Search._better(search.key(), found.key()):
-            found = search
-    return tuple(routes.tour(k, route.seq) for k, route in enumerate(found.plan))
+    search = _Search(routes, slots, forced, deadline, is_canceled)
+    search.load(seqs)
+    search.run(rng, target=target_s, on_best=better_plan)
+    while persist and times.rows > 1 and not search.out_of_time() and search.key()[0] > target_s * (1 + _EPS):
+        search.run(rng, target=target_s, on_best=better_plan)      # past the stale limit: more rounds
+    return tuple(routes.tour(k, route.seq) for k, route in enumerate(search.plan))
 
 
-def _starts(routes: _Routes, slots: int, forced: int | None, time_budget_s: float,
-            is_canceled: Callable[[], bool], rng: random.Random) -> list[list[list[int]]]:
-    """Plans to start the local search from: the block splits of the best few numbers of UAVs,
-    else best-fit insertion, else the battery repair; none when all fail."""
+def _start(routes: _Routes, slots: int, forced: int | None, time_budget_s: float,
+           is_canceled: Callable[[], bool], rng: random.Random) -> list[list[int]] | None:
+    """The plan the local search starts from: the block split of the number of UAVs with the
+    least latest landing, else best-fit insertion, else the battery repair; None when all fail."""
     splits = _splits(routes, slots)
-    counts = sorted((m for m in splits if forced is None or m == forced), key=lambda m: splits[m][0])
-    starts = [splits[m][1] for m in counts[:_STARTS]]
-    if not starts:
-        fallback = _best_fit(routes, slots, forced)
-        if fallback is None:
-            fallback = _repaired(routes, slots, forced, time.monotonic() + time_budget_s / 2, is_canceled, rng)
-        starts = [fallback] if fallback is not None else []
-    return starts
+    counts = [m for m in splits if forced is None or m == forced]
+    if counts:
+        return splits[min(counts, key=lambda m: splits[m][0])][1]
+    fallback = _best_fit(routes, slots, forced)
+    if fallback is None:
+        fallback = _repaired(routes, slots, forced, time.monotonic() + time_budget_s / 2, is_canceled, rng)
+    return fallback

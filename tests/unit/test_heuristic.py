@@ -4,11 +4,14 @@ Every plan is turned into a MissionPlan by the hand-built helper of test_milp_pa
 the independent validator; expected mission times come from the paper or are worked out here.
 """
 
+import random
+import time
 from itertools import combinations, pairwise, permutations, product
 
 import numpy as np
 import pytest
 from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
+from uavcoverage.plugin.core import heuristic
 from uavcoverage.plugin.core.fleet import Fleet, Uav
 from uavcoverage.plugin.core.graph import (
     EuclideanTransit,
@@ -219,3 +222,48 @@ def test_interchangeable_batches_are_same_type_same_launch_runs():
     assert instance.interchangeable_batches() == [[0, 1], [2], [3], [4], [5]]
     _, uniform = geometric(ragged(4, 1), (0.0, 0.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0))
     assert uniform.interchangeable_batches() == [[0, 1], [2, 3], [4]]
+
+
+def descended_search(battery_s):
+    """A local search on 30 ragged rows and 6 UAVs, descended once from its block split."""
+    rows, base = ragged(30, 7), (700.0, 500.0)
+    fleet = Fleet.uniform(6, 12.0, battery_s, 2, 120.0)
+    times, instance = geometric(rows, base, fleet)
+    routes = heuristic._Routes(instance, heuristic._Times(instance))
+    search = heuristic._Search(routes, instance.slot_count, None, time.monotonic() + 60.0, lambda: False)
+    search.load(heuristic._start(routes, instance.slot_count, None, 1.0, lambda: False, random.Random(0)))
+    search._descend_once()
+    return times, instance, routes, search
+
+
+def flown(times, instance, routes, search):
+    """(tours, flight per launched UAV, landing per launched UAV) recomputed from the travel times."""
+    tours = [routes.tour(k, route.seq) for k, route in enumerate(search.plan)]
+    flights = {k: path_time(times[k], tour) for k, tour in enumerate(tours) if tour}
+    return tours, flights, {k: instance.setup_delays[k] + f for k, f in flights.items()}
+
+
+def rows_flown_of(tours):
+    return [(node + 1) // 2 for tour in tours for node in tour[1:-1:2]]
+
+
+def test_compaction_shortens_battery_bound_plans_without_delaying_the_mission():
+    times, instance, routes, search = descended_search(800.0)
+    _, flights, lands = flown(times, instance, routes, search)
+    assert max(f / 800.0 for f in flights.values()) >= 0.98          # a route is battery-bound
+    assert search.compact()
+    after_tours, after_flights, after_lands = flown(times, instance, routes, search)
+    assert sum(after_flights.values()) < sum(flights.values()) - 1.0
+    assert max(after_lands.values()) <= max(lands.values()) + 1e-6
+    assert all(f <= 800.0 + 1e-6 for f in after_flights.values())
+    assert sorted(after_flights) == sorted(flights)                    # the same UAVs fly
+    assert sorted(rows_flown_of(after_tours)) == list(range(1, 31))
+
+
+def test_compaction_leaves_plans_without_a_battery_bound_route_alone():
+    times, instance, routes, search = descended_search(900.0)
+    _, flights, _ = flown(times, instance, routes, search)
+    assert max(f / 900.0 for f in flights.values()) < 0.98
+    before = [list(route.seq) for route in search.plan]
+    assert not search.compact()
+    assert [route.seq for route in search.plan] == before
