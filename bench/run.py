@@ -332,25 +332,26 @@ def report(records: list[dict], limit: float, ortools_limit: float, quick: bool)
               f"Produced by `bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring "
               f"for the method.")
     legend = ("V = mission time (s) of the validated plan; LB = proven lower bound (s); times in s from the call: "
-              "first plan / final plan / proof. Ratios: V ours ÷ V paper, V ours ÷ V OR-Tools, proof time paper ÷ "
-              "ours.")
-    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof | paper V | paper gap "
-               "| paper first | paper final | paper proof | OR-Tools V | OR-Tools final | ours/paper | ours/OR | "
-               "proof speed-up |")
+              "first plan / final plan / proof; ours at 5 s = the best plan ours had found 5 s into the call. Ratios: "
+              "V ours ÷ V paper, V ours ÷ V OR-Tools, ours at 5 s ÷ V OR-Tools, proof time paper ÷ ours.")
+    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof | ours at 5 s | paper V "
+               "| paper gap | paper first | paper final | paper proof | OR-Tools V | OR-Tools final | ours/paper | "
+               "ours/OR | 5 s/OR | proof speed-up |")
     out = [f"# Routing benchmark{' (quick subset)' if quick else ''} — issue 6", "", header, "",
            "## Against the targets of the issue", ""]
     out += targets(records, limit)
     out += ["", "## Per instance", "", legend, "", columns,
-            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            "|---|" + "---:|" * 22]
     for r in records:
         o, p, g = r["ours"], r["paper"], r["ortools"]
         speedup = ratio(p["proof"], o["proof"]) if p["proof"] is not None and o["proof"] is not None else "–"
         out.append(f"| {r['name']} | {r['rows']} | {r['uavs']} | {r['operators']} | {r['setup_min']:g} | "
                    f"{fmt(o['mission'], 1)} | {fmt(o['bound'], 1)} | {pct(o['gap'])} | {fmt(o['first'])} | "
-                   f"{fmt(o['final'])} | {fmt(o['proof'])} | {fmt(p['mission'], 1)} | {pct(p['gap'])} | "
+                   f"{fmt(o['final'])} | {fmt(o['proof'])} | {fmt(o['five'], 1)} | {fmt(p['mission'], 1)} | "
+                   f"{pct(p['gap'])} | "
                    f"{fmt(p['first'])} | {fmt(p['final'])} | {fmt(p['proof'])} | {fmt(g['mission'], 1)} | "
                    f"{fmt(g['final'])} | {ratio(o['mission'], p['mission'])} | {ratio(o['mission'], g['mission'])} "
-                   f"| {speedup} |")
+                   f"| {ratio(o['five'], g['mission'])} | {speedup} |")
     return "\n".join(out) + "\n"
 
 
