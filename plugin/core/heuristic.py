@@ -419,7 +419,8 @@ class _Search:
 
     def _best_between(self, a: int, b: int, removals):
         """The best move out of route a involving route b that lowers their (max, sum) of
-        landing times, or None; pairs of routes already found without one are skipped."""
+        landing times (while compacting: their sum, below the ceiling), or None; pairs of routes
+        already found without one are skipped."""
         ra, rb = self.plan[a], self.plan[b]
         pair = (a, tuple(ra.seq), b, tuple(rb.seq), self.ceiling)
         if pair in self.settled:
