@@ -107,15 +107,18 @@ class _Times:
             self.back.append(own[last, BASE_NODE].tolist())
             self.row.append(own[first, last].tolist())
             self.link.append(own[last[:, :, None, None], first[None, None, :, :]].tolist())
-        self.after = ((1,), (0,)) if instance.avoid_diagonals else ((0, 1), (0, 1))
-        """Directions the next row may take after a row flown in direction o."""
         self.alternate = bool(instance.avoid_diagonals)
-        """Whether consecutive rows alternate direction (``after`` as a flag, for the hot paths)."""
+        """Whether consecutive rows alternate direction (eqs. 13–14)."""
         closeness = np.array(self.link[0]).min(axis=(1, 3))           # (R, R) least leg from row to row
         np.fill_diagonal(closeness, np.inf)
         self.nearest = np.argsort(closeness, axis=1)[:, :_NEAR].tolist()
         """The rows nearest each row (least leg between them, at the first UAV's times)."""
         self.near = [frozenset(row) for row in self.nearest]
+
+    @property
+    def after(self) -> tuple[tuple[int, ...], tuple[int, ...]]:
+        """Directions the next row may take after a row flown in direction o."""
+        return ((1,), (0,)) if self.alternate else ((0, 1), (0, 1))
 
 
 State = tuple[float, float]

@@ -54,8 +54,8 @@ def add_fleet_parameters(alg) -> None:
                "with its quickest tour, and picks one set per UAV: that proves the optimum. When the sets are "
                "too many it re-solves the latest UAV's rows with its neighbours', searches on, and solves a "
                "model where each row is one cluster with a direction choice; on the largest surveys the local "
-               "search takes all the time left. It never returns a plan worse than its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves "
-               "only small missions."), advanced=True)
+               "search takes all the time left. It never returns a plan worse than its fast one. Paper solves the "
+               "routing model exactly as Avellar et al. write it, which proves only small missions."), advanced=True)
     alg.add(QgsProcessingParameterEnum("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], defaultValue=0),
             tr("HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP."), advanced=True)
     alg.add(QgsProcessingParameterNumber("TIME_LIMIT", tr("Solver time limit (s)"), NUMBER_DOUBLE, 60.0,
