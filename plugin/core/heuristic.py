@@ -11,12 +11,14 @@ is entered from its ``end``: consecutive rows alternate direction, and the progr
 links passes that alternate. Route times follow eq. 6 (setup delay d_k plus Σ C_ij/V^k),
 batteries eq. 8, and UAV k launches only if UAV k − 1 does, as in :mod:`.milp`.
 
-1. Construction: every split of the row order into m contiguous blocks, one per launched
+1. Construction: every split of a row order into m contiguous blocks, one per launched
    UAV, for every m ≤ M (or the forced m), by dynamic programming on "first j rows covered,
    so many UAVs of each operator batch used" minimising the latest landing (which batch flies
    which block is free: the last batch, launched latest, takes the rows nearest the base,
-   wherever they are in the sweep); the search starts from the split of the best m, or from
-   a best-fit insertion when no block split fits the batteries.
+   wherever they are in the order). Two orders are cut, the sweep order and a nearest-row
+   chain (in concave areas the sweep alternates between the pieces of a sweep line, the chain
+   follows one piece); the search starts from the better split of the best m, or from a
+   best-fit insertion when no block split fits the batteries.
 2. Local search on the true times, each accepted move lowering the larger of the two landing
    times it changes (or, at equal larger one, their sum), so the sorted vector of landing
    times falls lexicographically and the search ends: relocate a block of 1–3 rows to another
@@ -63,12 +65,12 @@ ones only shorten routes that do not set the mission time)."""
 _NEAR = 10
 """Rows counted as near a row: moves between routes only create legs between near rows."""
 _MAX_BATCH_STATES = 4096
+"""Largest number of (UAVs used per batch) states of :func:`_batch_splits`."""
 _BOUND_SHARE = 0.98
 """A route flying this share of its battery or more is battery-bound (:meth:`_Search.compact`)."""
 _CEILING_MARGIN = 0.005
 """While compacting, no landing may rise within this share of the latest one (more routes
 landing together at the mission time would leave the next descent unable to lower it)."""
-"""Largest number of (UAVs used per batch) states of :func:`_batch_splits`."""
 
 
 def _never() -> bool:
@@ -109,10 +111,11 @@ class _Times:
             self.link.append(own[last[:, :, None, None], first[None, None, :, :]].tolist())
         self.alternate = bool(instance.avoid_diagonals)
         """Whether consecutive rows alternate direction (eqs. 13–14)."""
-        closeness = np.array(self.link[0]).min(axis=(1, 3))           # (R, R) least leg from row to row
-        np.fill_diagonal(closeness, np.inf)
-        self.nearest = np.argsort(closeness, axis=1)[:, :_NEAR].tolist()
-        """The rows nearest each row (least leg between them, at the first UAV's times)."""
+        self.closeness = np.array(self.link[0]).min(axis=(1, 3))
+        """(R, R): the least leg from row to row at the first UAV's times (inf on the diagonal)."""
+        np.fill_diagonal(self.closeness, np.inf)
+        self.nearest = np.argsort(self.closeness, axis=1)[:, :_NEAR].tolist()
+        """The rows nearest each row."""
         self.near = [frozenset(row) for row in self.nearest]
 
     @property
@@ -768,18 +771,39 @@ def _blocks(cut: dict, m: int, order: list[int]) -> list[list[int]]:
     return seqs
 
 
+def _chain(times: _Times) -> list[int]:
+    """The rows as a nearest-row chain: from the row farthest from the base, each next row
+    the one with the least leg from the last. Where sweep lines cross a concave area more than
+    once, the sweep order alternates between the pieces; the chain follows one piece along."""
+    home = [min(enter) + min(back) for enter, back in zip(times.enter[0], times.back[0])]
+    here = max(range(times.rows), key=home.__getitem__)
+    order, left = [here], np.ones(times.rows, dtype=bool)
+    left[here] = False
+    for _ in range(times.rows - 1):
+        legs = np.where(left, times.closeness[here], np.inf)
+        here = int(np.argmin(legs))
+        order.append(here)
+        left[here] = False
+    return order
+
+
 def _splits(routes: _Routes, slots: int, batteries: bool = True) -> dict[int, tuple[float, list[list[int]]]]:
-    """Per number m of launched UAVs, the least latest landing of the sweep order cut into m
-    contiguous blocks and the blocks per slot: :func:`_batch_splits`, or :func:`_block_splits`
-    when the batches are too many for it."""
+    """Per number m of launched UAVs, the least latest landing of a row order cut into m
+    contiguous blocks and the blocks per slot, the better of the sweep order and the
+    :func:`_chain`: :func:`_batch_splits`, or :func:`_block_splits` when the batches are too
+    many for it."""
     rows = routes.times.rows
-    sweep = list(range(rows))
-    splits = _batch_splits(routes, slots, sweep, batteries)
-    if splits is not None:
-        return splits
-    best, cut = _block_splits(routes, slots, sweep, batteries)
-    return {m: (float(best[m, rows]), _blocks(cut, m, sweep) + [[] for _ in range(slots - m)])
-            for m in range(1, min(slots, rows) + 1) if np.isfinite(best[m, rows])}
+    best: dict[int, tuple[float, list[list[int]]]] = {}
+    for order in (list(range(rows)), _chain(routes.times)):
+        splits = _batch_splits(routes, slots, order, batteries)
+        if splits is None:
+            landings, cut = _block_splits(routes, slots, order, batteries)
+            splits = {m: (float(landings[m, rows]), _blocks(cut, m, order) + [[] for _ in range(slots - m)])
+                      for m in range(1, min(slots, rows) + 1) if np.isfinite(landings[m, rows])}
+        for m, split in splits.items():
+            if m not in best or split[0] < best[m][0]:
+                best[m] = split
+    return best
 
 
 def _best_fit(routes: _Routes, slots: int, forced: int | None) -> list[list[int]] | None:

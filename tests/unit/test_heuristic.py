@@ -163,16 +163,18 @@ def ordered_block_flight(times_k, block, avoid_diagonals):
     return best
 
 
-def best_contiguous_split(instance, any_batch_order):
-    """Brute force: the sweep order cut into m contiguous blocks for the first m slots, each block
-    on its own slot (in launch order, or in any order), least latest landing over every m."""
+def best_contiguous_split(instance, any_batch_order, order=None):
+    """Brute force: ``order`` (1-based rows, the sweep order by default) cut into m contiguous
+    blocks for the first m slots, each block on its own slot (in launch order, or in any order),
+    least latest landing over every m."""
     rows = (instance.node_count - 1) // 2
+    order = list(range(1, rows + 1)) if order is None else order
     times = np.asarray(instance.times)
     best = np.inf
     for m in range(1, min(instance.slot_count, rows) + 1):
         for cuts in combinations(range(1, rows), m - 1):
             edges = (0, *cuts, rows)
-            blocks = [list(range(a + 1, b + 1)) for a, b in pairwise(edges)]
+            blocks = [order[a:b] for a, b in pairwise(edges)]
             for slots in (permutations(range(m)) if any_batch_order else [range(m)]):
                 lands = [instance.setup_delays[k] + ordered_block_flight(times[k], block, instance.avoid_diagonals)
                          for k, block in zip(slots, blocks)]
@@ -191,6 +193,23 @@ def test_the_construction_lets_any_batch_fly_any_block():
     construction = as_result(instance, heuristic_tours(instance, time_budget_s=0.0)).objective_s
     assert construction == pytest.approx(best_contiguous_split(instance, any_batch_order=True), rel=1e-9)
     assert construction < best_contiguous_split(instance, any_batch_order=False) - 1.0
+
+
+def test_the_construction_follows_each_piece_where_sweep_lines_cross_the_area_twice():
+    # two strips side by side (a U without its bottom): every sweep line crosses both, so the sweep
+    # order alternates left, right, left, ...; blocks of it make every UAV fly between the strips
+    lines = 4
+    left = [Row(2 * i + 1, (0.0, 100.0 * i + 50), (600.0, 100.0 * i + 50), i + 1) for i in range(lines)]
+    right = [Row(2 * i + 2, (1000.0, 100.0 * i + 50), (1700.0, 100.0 * i + 50), i + 1) for i in range(lines)]
+    rows = tuple(sorted(left + right, key=lambda row: row.row_id))
+    fleet = Fleet.uniform(4, 12.0, 3600.0, 2, 60.0)
+    _, instance = geometric(rows, (700.0, -100.0), fleet)
+    by_strip = [row.row_id for row in reversed(right)] + [row.row_id for row in left]
+    construction = as_result(instance, heuristic_tours(instance, time_budget_s=0.0)).objective_s
+    sweep = best_contiguous_split(instance, any_batch_order=True)
+    strips = best_contiguous_split(instance, any_batch_order=True, order=by_strip)
+    assert construction == pytest.approx(min(sweep, strips), rel=1e-9)
+    assert construction < sweep - 1.0
 
 
 def test_better_plans_are_heard_as_the_search_finds_them():
