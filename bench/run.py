@@ -284,7 +284,7 @@ def targets(records: list[dict], limit: float) -> list[str]:
                  f"formulation where it proves** — {'MET' if met1 else 'NOT MET'}: {len(proven)} of {len(small)} "
                  f"proven within {limit:g} s; median time to proof {fmt(median)} s (unproven counted as ∞); the "
                  f"paper formulation proves {len(both)} of them, speed-up to the same proof "
-                 f"{'min ' + f'{min(speedups):.1f}× , median {statistics.median(speedups):.1f}×' if speedups else '–'}.")
+                 f"{'min ' + f'{min(speedups):.1f}×, median {statistics.median(speedups):.1f}×' if speedups else '–'}.")
     no_worse = [r for r in records if r["ours"]["five"] is not None and r["ortools"]["mission"] is not None
                 and r["ours"]["five"] <= r["ortools"]["mission"] * (1 + TOLERANCE)]
     compared = [r for r in records if r["ortools"]["mission"] is not None]
