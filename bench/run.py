@@ -295,8 +295,8 @@ def targets(records: list[dict], limit: float) -> list[str]:
     met2 = len(no_worse) == len(compared) and small_ok and large_median is not None and large_median <= 0.05
     worst_small = max((g for g in small_gaps if g is not None), default=None)
     lines.append(f"2. **Within 5 s a plan no worse than OR-Tools' after its full limit; proven gap ≤ 2 % up to 20 "
-                 f"rows and median ≤ 5 % beyond, within 60 s** — {'MET' if met2 else 'NOT MET'} (measured with a "
-                 f"{limit:g} s limit{'' if limit >= 60 else ', less than the 60 s of the target'}): at 5 s ours is "
+                 f"rows and median ≤ 5 % beyond, within 60 s** — {'MET' if met2 else 'NOT MET'} (time limit "
+                 f"{limit:g} s{'' if limit >= 60 else ', less than the 60 s of the target'}): at 5 s ours is "
                  f"no worse than OR-Tools' final plan on {len(no_worse)} of {len(compared)} instances; largest gap up "
                  f"to 20 rows {pct(worst_small)} ({sum(1 for g in small_gaps if g is not None and g <= 0.02)} of "
                  f"{len(small_gaps)} within 2 %); median gap beyond 20 rows {pct(large_median)}.")
