@@ -636,6 +636,10 @@
       <translation>Gap de otimalidade (%)</translation>
     </message>
     <message>
+      <source>Proven lower bound on the mission time (min)</source>
+      <translation>Limite inferior provado do tempo de missão (min)</translation>
+    </message>
+    <message>
       <source>{rows} rows; solving the routing problem for up to {uavs} UAVs…</source>
       <translation>{rows} faixas; resolvendo o problema de roteamento para até {uavs} VANTs…</translation>
     </message>

@@ -54,6 +54,11 @@ def test_sample_plan_numbers_match_the_geometry(sample_plan):
                       operators=params["OPERATORS"], battery_min=params["MAX_FLIGHT_TIME"],
                       mission_min=result["MISSION_TIME"])
     assert result["SOLVER_STATUS"] in ("optimal", "time limit")
+    assert result["LOWER_BOUND"] <= result["MISSION_TIME"] + 1e-9
+    gap = 100.0 * (result["MISSION_TIME"] - result["LOWER_BOUND"]) / result["MISSION_TIME"]
+    assert result["GAP"] == pytest.approx(gap, abs=1e-6)
+    if result["SOLVER_STATUS"] == "optimal":
+        assert result["LOWER_BOUND"] == pytest.approx(result["MISSION_TIME"], rel=1e-6)
     for feature in routes.getFeatures():
         assert all(p.z() == pytest.approx(120.0) for p in feature.geometry().constGet().points())
         assert feature["trigger_m"] == pytest.approx(120 * 4.55 / 5.0 * 0.3)

@@ -85,6 +85,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         self.addOutput(QgsProcessingOutputNumber("UAVS_USED", tr("UAVs launched")))
         self.addOutput(QgsProcessingOutputString("SOLVER_STATUS", tr("Solver status")))
         self.addOutput(QgsProcessingOutputNumber("GAP", tr("Optimality gap (%)")))
+        self.addOutput(QgsProcessingOutputNumber("LOWER_BOUND", tr("Proven lower bound on the mission time (min)")))
 
     def solve_options(self, parameters, context):
         solver = SOLVER_NAMES[self.parameterAsEnum(parameters, "SOLVER", context)]
@@ -130,6 +131,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
             "UAVS_USED": plan.uavs_used,
             "SOLVER_STATUS": plan.status,
             "GAP": None if plan.gap is None else 100.0 * plan.gap,
+            "LOWER_BOUND": None if plan.lower_bound_s is None else _minutes(plan.lower_bound_s),
         })
         return outputs
 
