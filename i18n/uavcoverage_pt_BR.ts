@@ -412,8 +412,28 @@
       <translation>A faixa {row} é percorrida {times} vezes em vez de uma só.</translation>
     </message>
     <message>
+      <source>install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 and later: apt install python3-shapely), or build shapely on the system GEOS: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (needs the GEOS development files, e.g. libgeos-dev)</source>
+      <translation>instale o shapely 2 da sua distribuição, onde houver (Debian 13 ou mais novo, Ubuntu 24.04 ou mais novo: apt install python3-shapely), ou compile o shapely sobre o GEOS do sistema: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (requer os arquivos de desenvolvimento do GEOS, por exemplo libgeos-dev)</translation>
+    </message>
+    <message>
+      <source>install shapely from the OSGeo4W installer (package python3-shapely) and remove the shapely that pip or qpip installed</source>
+      <translation>instale o shapely pelo instalador OSGeo4W (pacote python3-shapely) e remova o shapely que o pip ou o qpip instalou</translation>
+    </message>
+    <message>
+      <source>remove the shapely that pip or qpip installed, so that QGIS uses the one its installer ships</source>
+      <translation>remova o shapely que o pip ou o qpip instalou, para que o QGIS use o que vem com o seu instalador</translation>
+    </message>
+    <message>
       <source>This algorithm needs Python packages that QGIS cannot import: {reasons}. Install them with the qpip plugin (Plugins &gt; Manage and Install Plugins &gt; qpip, then restart QGIS), or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs} "numpy&lt;2"</source>
       <translation>Este algoritmo precisa de pacotes Python que o QGIS não consegue importar: {reasons}. Instale-os com o complemento qpip (Complementos &gt; Gerenciar e Instalar Complementos &gt; qpip; depois reinicie o QGIS) ou, em um terminal, com o Python que executa o QGIS: python3 -m pip install --user {specs} "numpy&lt;2"</translation>
+    </message>
+    <message>
+      <source>shapely {shapely_version} ({location}) is built on GEOS {shapely_geos}, but QGIS runs on GEOS {qgis_geos}; two GEOS in one process corrupt geometries. To fix it, {fix}, then restart QGIS.</source>
+      <translation>O shapely {shapely_version} ({location}) foi construído sobre o GEOS {shapely_geos}, mas o QGIS usa o GEOS {qgis_geos}; dois GEOS no mesmo processo corrompem geometrias. Para corrigir, {fix} e reinicie o QGIS.</translation>
+    </message>
+    <message>
+      <source>install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 and later: apt install python3-shapely), or the wheels that bundle GEOS {geos}: python3 -m pip install --user "{spec}"</source>
+      <translation>instale o shapely 2 da sua distribuição, onde houver (Debian 13 ou mais novo, Ubuntu 24.04 ou mais novo: apt install python3-shapely), ou os pacotes wheel que trazem o GEOS {geos}: python3 -m pip install --user "{spec}"</translation>
     </message>
     <message>
       <source>{module} {version} is too old; {spec} is needed</source>

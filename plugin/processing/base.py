@@ -6,15 +6,17 @@ words (:class:`PlanningError`) reach the user as a ``QgsProcessingException`` wi
 never as a traceback.
 """
 
+from __future__ import annotations
+
 import os
 from typing import ClassVar
 
-from qgis.core import QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterNumber
+from qgis.core import Qgis, QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterNumber
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.errors import PlanningError, SolveCancelled
 from ..core.text import tr
-from ..dependencies import GEOMETRY, missing_message
+from ..dependencies import GEOMETRY, refusal_message
 from .compat import FLAG_ADVANCED
 from .styling import attach_post_processors, embed_default_styles
 
@@ -81,14 +83,18 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         for param in self.parameterDefinitions():
             if param.help():
                 lines.append(f"<b>{param.description()}</b> ({param.name()}): {param.help()}")
-        missing = missing_message(self.requirements)
-        if missing:
-            lines += ["", f"<b>{missing}</b>"]
+        refusal = self.refusal()
+        if refusal:
+            lines += ["", f"<b>{refusal}</b>"]
         return "<br>".join(lines)
 
+    def refusal(self) -> str | None:
+        """Why this algorithm cannot run in this QGIS (a missing package, or shapely on another GEOS), or None."""
+        return refusal_message(self.requirements, Qgis.geosVersion())
+
     def canExecute(self):
-        missing = missing_message(self.requirements)
-        return (False, missing) if missing else (True, "")
+        refusal = self.refusal()
+        return (False, refusal) if refusal else (True, "")
 
     def checkParameterValues(self, parameters, context):
         """Out-of-range numbers get a message naming the parameter and the allowed range."""
@@ -116,9 +122,9 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         return param
 
     def processAlgorithm(self, parameters, context, feedback):
-        missing = missing_message(self.requirements)
-        if missing:
-            raise QgsProcessingException(missing)
+        refusal = self.refusal()
+        if refusal:
+            raise QgsProcessingException(refusal)
         try:
             results = self.execute(parameters, context, feedback)
         except SolveCancelled:

@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+GEOS_PROBE = Path(__file__).resolve().parent / "geosprobe"
 SAMPLE = REPO / "resources" / "sample" / "field.gpkg"
 QGIS_PROCESS = shutil.which("qgis_process.bin") or "/usr/bin/qgis_process.bin"
 NOT_SHIPPED = {".git", ".venv", ".build", "tests", "bench", "scripts", ".ci", "dist", "demo-output",
@@ -63,8 +64,10 @@ def qgis_process(tmp_path_factory) -> QgisProcess:
     root = tmp_path_factory.mktemp("cli")
     plugins = root / "plugins"
     stage_copy(plugins)
+    shutil.copytree(GEOS_PROBE, plugins / GEOS_PROBE.name)
     tool = QgisProcess(root / "profile", plugins, venv_site_packages())
     tool.run("plugins", "enable", "uavcoverage")
+    tool.run("plugins", "enable", GEOS_PROBE.name)
     return tool
 
 

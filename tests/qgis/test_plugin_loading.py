@@ -48,3 +48,19 @@ def test_unload_removes_the_provider_and_init_restores_it(plugin):
     assert registry.providerById("uavcoverage") is None
     plugin.initProcessing()
     assert registry.providerById("uavcoverage") is not None
+
+
+def test_every_algorithm_refuses_to_run_beside_a_shapely_on_another_geos(provider, monkeypatch):
+    """QGIS's GEOS series and shapely's must agree (issue 21): canExecute says why and how to fix it."""
+    import shapely
+    from qgis.core import Qgis
+
+    qgis_series = tuple(int(part) for part in Qgis.geosVersion().split("-")[0].split(".")[:2])
+    for algorithm in provider.algorithms():
+        assert algorithm.canExecute() == (True, "")
+    monkeypatch.setattr(shapely, "geos_version", (qgis_series[0], qgis_series[1] + 1, 0))
+    for algorithm in provider.algorithms():
+        allowed, message = algorithm.canExecute()
+        assert allowed is False, algorithm.id()
+        assert "QGIS runs on GEOS {}.{}".format(*qgis_series) in message
+        assert f"GEOS {qgis_series[0]}.{qgis_series[1] + 1}" in message
