@@ -23,7 +23,7 @@ import shapely
 REPO = Path(__file__).resolve().parents[1]
 runpy.run_path(str(REPO / "tests" / "conftest.py"))  # stages the package `uavcoverage` (see there)
 
-from uavcoverage.plugin.core.decomposition import decompose, uncovered_area
+from uavcoverage.plugin.core.geometry.decomposition import decompose, uncovered_area
 
 FOOTPRINT_M = 148.08
 SIDE_OVERLAP = 0.3

@@ -23,11 +23,11 @@ import shapely
 REPO = Path(__file__).resolve().parents[1]
 runpy.run_path(str(REPO / "tests" / "conftest.py"))  # stages the package `uavcoverage`
 
-from uavcoverage.plugin.core.decomposition import decompose, minimum_width
-from uavcoverage.plugin.core.fleet import Fleet
-from uavcoverage.plugin.core.graph import EuclideanTransit, node_points, travel_times
-from uavcoverage.plugin.core.milp import RoutingInstance, contiguous_tours
-from uavcoverage.plugin.core.rows import Row
+from uavcoverage.plugin.core.geometry.decomposition import decompose, minimum_width
+from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
+from uavcoverage.plugin.core.routing.paper_model import RoutingInstance, contiguous_tours
+from uavcoverage.plugin.core.geometry.rows import Row
 
 OUT = REPO / "bench" / "instances"
 SPEED = 15.0

@@ -4,6 +4,134 @@
   <context>
     <name>uavcoverage</name>
     <message>
+      <source>{count} UAV(s), mission time {minutes:.1f} min. UAV Coverage Planner.</source>
+      <translation>{count} VANT(s), tempo de missão de {minutes:.1f} min. UAV Coverage Planner.</translation>
+    </message>
+    <message>
+      <source>Base</source>
+      <translation>Base</translation>
+    </message>
+    <message>
+      <source>Survey area</source>
+      <translation>Área do levantamento</translation>
+    </message>
+    <message>
+      <source>Row {row} start, camera on</source>
+      <translation>Início da faixa {row}, câmera ligada</translation>
+    </message>
+    <message>
+      <source>UAV {k} — {name}</source>
+      <translation>VANT {k} — {name}</translation>
+    </message>
+    <message>
+      <source>Route of {name}</source>
+      <translation>Rota de {name}</translation>
+    </message>
+    <message>
+      <source>Launch: {minutes:.1f} min after the start of the mission</source>
+      <translation>Lançamento: {minutes:.1f} min após o início da missão</translation>
+    </message>
+    <message>
+      <source>Landing: {minutes:.1f} min</source>
+      <translation>Pouso: {minutes:.1f} min</translation>
+    </message>
+    <message>
+      <source>Flight time: {minutes:.1f} min</source>
+      <translation>Tempo de voo: {minutes:.1f} min</translation>
+    </message>
+    <message>
+      <source>Battery use: {percent:.0f} %</source>
+      <translation>Uso da bateria: {percent:.0f} %</translation>
+    </message>
+    <message>
+      <source>Length: {km:.2f} km</source>
+      <translation>Comprimento: {km:.2f} km</translation>
+    </message>
+    <message>
+      <source>Rows in flight order: {rows}</source>
+      <translation>Faixas na ordem de voo: {rows}</translation>
+    </message>
+    <message>
+      <source>Row {row} end, camera off</source>
+      <translation>Fim da faixa {row}, câmera desligada</translation>
+    </message>
+    <message>
+      <source>ETA: {minutes:.1f} min</source>
+      <translation>Chegada prevista (ETA): {minutes:.1f} min</translation>
+    </message>
+    <message>
+      <source>Altitude: {metres:.1f} m above the launch point</source>
+      <translation>Altura: {metres:.1f} m acima do ponto de lançamento</translation>
+    </message>
+    <message>
+      <source>Colour {colour} is not of the form #rrggbb (for example #e41a1c).</source>
+      <translation>A cor {colour} não está no formato #rrggbb (por exemplo, #e41a1c).</translation>
+    </message>
+    <message>
+      <source>Colour opacity must be between 0 and 255, got {alpha}.</source>
+      <translation>A opacidade da cor deve estar entre 0 e 255; foi recebido {alpha}.</translation>
+    </message>
+    <message>
+      <source>{name} covers no row: there is no mission to write.</source>
+      <translation>{name} não cobre nenhuma faixa: não há missão para gravar.</translation>
+    </message>
+    <message>
+      <source>{name} has no flight time or length, so its cruise speed is unknown: give the speed.</source>
+      <translation>{name} não tem tempo de voo nem comprimento, então sua velocidade de cruzeiro é desconhecida: informe a velocidade.</translation>
+    </message>
+    <message>
+      <source>mission</source>
+      <translation>missão</translation>
+    </message>
+    <message>
+      <source>Could not write {path} ({reason}). Choose a folder that exists and that you may write to.</source>
+      <translation>Não foi possível gravar {path} ({reason}). Escolha uma pasta que exista e na qual você tenha permissão de escrita.</translation>
+    </message>
+    <message>
+      <source>Point ({lon}, {lat}) is not a WGS84 longitude/latitude in degrees: reproject to EPSG:4326 before exporting.</source>
+      <translation>O ponto ({lon}, {lat}) não está em longitude/latitude WGS84 em graus: reprojete para EPSG:4326 antes de exportar.</translation>
+    </message>
+    <message>
+      <source>An area ring needs at least three distinct corners.</source>
+      <translation>Um anel da área precisa de pelo menos três vértices distintos.</translation>
+    </message>
+    <message>
+      <source>Waypoint {seq} is of kind {kind}; it must be base, row_start or row_end.</source>
+      <translation>O ponto de passagem {seq} é do tipo {kind}; ele deve ser base, row_start ou row_end.</translation>
+    </message>
+    <message>
+      <source>Waypoint {seq} starts or ends a row but names no row.</source>
+      <translation>O ponto de passagem {seq} inicia ou termina uma faixa, mas não indica qual faixa.</translation>
+    </message>
+    <message>
+      <source>Waypoint {seq} has no valid altitude.</source>
+      <translation>O ponto de passagem {seq} não tem uma altura válida.</translation>
+    </message>
+    <message>
+      <source>UAV numbers start at 1, got {k}.</source>
+      <translation>A numeração dos VANTs começa em 1, mas foi recebido {k}.</translation>
+    </message>
+    <message>
+      <source>Colour {colour} of {name} is not of the form #rrggbb.</source>
+      <translation>A cor {colour} de {name} não está no formato #rrggbb.</translation>
+    </message>
+    <message>
+      <source>The route of {name} must start and end at the base.</source>
+      <translation>A rota de {name} deve começar e terminar na base.</translation>
+    </message>
+    <message>
+      <source>The route of {name} must fly each row from its row_start straight to its row_end.</source>
+      <translation>A rota de {name} deve percorrer cada faixa em linha reta, do seu row_start até o seu row_end.</translation>
+    </message>
+    <message>
+      <source>The photo trigger distance must be more than 0 m, got {value}.</source>
+      <translation>A distância de disparo da câmera deve ser maior que 0 m; foi recebido {value}.</translation>
+    </message>
+    <message>
+      <source>The cruise speed must be more than 0 m/s, got {value}.</source>
+      <translation>A velocidade de cruzeiro deve ser maior que 0 m/s; foi recebido {value}.</translation>
+    </message>
+    <message>
       <source>INPUT has no polygon with an area: every geometry is empty, null or of zero area. Choose a polygon layer (or select at least one polygon).</source>
       <translation>INPUT não tem nenhum polígono com área: todas as geometrias são vazias, nulas ou de área zero. Escolha uma camada de polígonos (ou selecione pelo menos um polígono).</translation>
     </message>
@@ -92,126 +220,6 @@
       <translation>A geometria da área era inválida ({reason}); ela foi corrigida.</translation>
     </message>
     <message>
-      <source>{count} UAV(s), mission time {minutes:.1f} min. UAV Coverage Planner.</source>
-      <translation>{count} VANT(s), tempo de missão de {minutes:.1f} min. UAV Coverage Planner.</translation>
-    </message>
-    <message>
-      <source>Base</source>
-      <translation>Base</translation>
-    </message>
-    <message>
-      <source>Survey area</source>
-      <translation>Área do levantamento</translation>
-    </message>
-    <message>
-      <source>Row {row} start, camera on</source>
-      <translation>Início da faixa {row}, câmera ligada</translation>
-    </message>
-    <message>
-      <source>UAV {k} — {name}</source>
-      <translation>VANT {k} — {name}</translation>
-    </message>
-    <message>
-      <source>Route of {name}</source>
-      <translation>Rota de {name}</translation>
-    </message>
-    <message>
-      <source>Launch: {minutes:.1f} min after the start of the mission</source>
-      <translation>Lançamento: {minutes:.1f} min após o início da missão</translation>
-    </message>
-    <message>
-      <source>Landing: {minutes:.1f} min</source>
-      <translation>Pouso: {minutes:.1f} min</translation>
-    </message>
-    <message>
-      <source>Flight time: {minutes:.1f} min</source>
-      <translation>Tempo de voo: {minutes:.1f} min</translation>
-    </message>
-    <message>
-      <source>Battery use: {percent:.0f} %</source>
-      <translation>Uso da bateria: {percent:.0f} %</translation>
-    </message>
-    <message>
-      <source>Length: {km:.2f} km</source>
-      <translation>Comprimento: {km:.2f} km</translation>
-    </message>
-    <message>
-      <source>Rows in flight order: {rows}</source>
-      <translation>Faixas na ordem de voo: {rows}</translation>
-    </message>
-    <message>
-      <source>Row {row} end, camera off</source>
-      <translation>Fim da faixa {row}, câmera desligada</translation>
-    </message>
-    <message>
-      <source>ETA: {minutes:.1f} min</source>
-      <translation>Chegada prevista (ETA): {minutes:.1f} min</translation>
-    </message>
-    <message>
-      <source>Altitude: {metres:.1f} m above the launch point</source>
-      <translation>Altura: {metres:.1f} m acima do ponto de lançamento</translation>
-    </message>
-    <message>
-      <source>{name} covers no row: there is no mission to write.</source>
-      <translation>{name} não cobre nenhuma faixa: não há missão para gravar.</translation>
-    </message>
-    <message>
-      <source>{name} has no flight time or length, so its cruise speed is unknown: give the speed.</source>
-      <translation>{name} não tem tempo de voo nem comprimento, então sua velocidade de cruzeiro é desconhecida: informe a velocidade.</translation>
-    </message>
-    <message>
-      <source>mission</source>
-      <translation>missão</translation>
-    </message>
-    <message>
-      <source>Could not write {path} ({reason}). Choose a folder that exists and that you may write to.</source>
-      <translation>Não foi possível gravar {path} ({reason}). Escolha uma pasta que exista e na qual você tenha permissão de escrita.</translation>
-    </message>
-    <message>
-      <source>Point ({lon}, {lat}) is not a WGS84 longitude/latitude in degrees: reproject to EPSG:4326 before exporting.</source>
-      <translation>O ponto ({lon}, {lat}) não está em longitude/latitude WGS84 em graus: reprojete para EPSG:4326 antes de exportar.</translation>
-    </message>
-    <message>
-      <source>An area ring needs at least three distinct corners.</source>
-      <translation>Um anel da área precisa de pelo menos três vértices distintos.</translation>
-    </message>
-    <message>
-      <source>Waypoint {seq} is of kind {kind}; it must be base, row_start or row_end.</source>
-      <translation>O ponto de passagem {seq} é do tipo {kind}; ele deve ser base, row_start ou row_end.</translation>
-    </message>
-    <message>
-      <source>Waypoint {seq} starts or ends a row but names no row.</source>
-      <translation>O ponto de passagem {seq} inicia ou termina uma faixa, mas não indica qual faixa.</translation>
-    </message>
-    <message>
-      <source>Waypoint {seq} has no valid altitude.</source>
-      <translation>O ponto de passagem {seq} não tem uma altura válida.</translation>
-    </message>
-    <message>
-      <source>UAV numbers start at 1, got {k}.</source>
-      <translation>A numeração dos VANTs começa em 1, mas foi recebido {k}.</translation>
-    </message>
-    <message>
-      <source>Colour {colour} of {name} is not of the form #rrggbb.</source>
-      <translation>A cor {colour} de {name} não está no formato #rrggbb.</translation>
-    </message>
-    <message>
-      <source>The route of {name} must start and end at the base.</source>
-      <translation>A rota de {name} deve começar e terminar na base.</translation>
-    </message>
-    <message>
-      <source>The route of {name} must fly each row from its row_start straight to its row_end.</source>
-      <translation>A rota de {name} deve percorrer cada faixa em linha reta, do seu row_start até o seu row_end.</translation>
-    </message>
-    <message>
-      <source>The photo trigger distance must be more than 0 m, got {value}.</source>
-      <translation>A distância de disparo da câmera deve ser maior que 0 m; foi recebido {value}.</translation>
-    </message>
-    <message>
-      <source>The cruise speed must be more than 0 m/s, got {value}.</source>
-      <translation>A velocidade de cruzeiro deve ser maior que 0 m/s; foi recebido {value}.</translation>
-    </message>
-    <message>
       <source>The fleet is empty: give at least one UAV.</source>
       <translation>A frota está vazia: informe pelo menos um VANT.</translation>
     </message>
@@ -236,12 +244,84 @@
       <translation>O tempo máximo de voo de {name} deve ser maior que 0 min.</translation>
     </message>
     <message>
-      <source>Colour {colour} is not of the form #rrggbb (for example #e41a1c).</source>
-      <translation>A cor {colour} não está no formato #rrggbb (por exemplo, #e41a1c).</translation>
+      <source>setup delay</source>
+      <translation>atraso de preparação</translation>
     </message>
     <message>
-      <source>Colour opacity must be between 0 and 255, got {alpha}.</source>
-      <translation>A opacidade da cor deve estar entre 0 e 255; foi recebido {alpha}.</translation>
+      <source>setup start</source>
+      <translation>início da preparação</translation>
+    </message>
+    <message>
+      <source>flight time</source>
+      <translation>tempo de voo</translation>
+    </message>
+    <message>
+      <source>length</source>
+      <translation>comprimento</translation>
+    </message>
+    <message>
+      <source>landing time</source>
+      <translation>horário de pouso</translation>
+    </message>
+    <message>
+      <source>UAV {k}: {what} is {reported:.6f}, recomputed {expected:.6f}.</source>
+      <translation>VANT {k}: {what} = {reported:.6f}, mas o valor recalculado é {expected:.6f}.</translation>
+    </message>
+    <message>
+      <source>Launch orders are {orders}, not 1 … {count}.</source>
+      <translation>As ordens de lançamento são {orders}, e não 1 … {count}.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: operator is {operator}, expected {expected}.</source>
+      <translation>VANT {k}: o operador é {operator}, mas era esperado {expected}.</translation>
+    </message>
+    <message>
+      <source>UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min.</source>
+      <translation>O VANT {k} voa {flight:.2f} min, mas sua bateria permite {battery:.2f} min.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: {count} waypoints cannot be base, row ends in pairs, base.</source>
+      <translation>VANT {k}: {count} pontos de passagem não podem formar a sequência base, extremidades de faixa em pares, base.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: its row list does not match its waypoints.</source>
+      <translation>VANT {k}: sua lista de faixas não corresponde aos seus pontos de passagem.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: waypoints {a} ({kind_a}, row {row_a}) and {b} ({kind_b}, row {row_b}) are not the two ends of one row.</source>
+      <translation>VANT {k}: os pontos de passagem {a} ({kind_a}, faixa {row_a}) e {b} ({kind_b}, faixa {row_b}) não são as duas extremidades de uma mesma faixa.</translation>
+    </message>
+    <message>
+      <source>The mission time is {reported:.3f} s, recomputed {expected:.3f} s.</source>
+      <translation>O tempo de missão é {reported:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
+    </message>
+    <message>
+      <source>The lower bound {lower:.3f} s is above the mission time {mission:.3f} s.</source>
+      <translation>O limite inferior de {lower:.3f} s é maior que o tempo de missão de {mission:.3f} s.</translation>
+    </message>
+    <message>
+      <source>The gap {gap:.6f} does not follow from the mission time and the lower bound.</source>
+      <translation>O gap {gap:.6f} não é coerente com o tempo de missão e o limite inferior.</translation>
+    </message>
+    <message>
+      <source>{name} flies {times} routes; the fleet has it {count} time(s).</source>
+      <translation>{name} voa {times} rotas, mas aparece {count} vez(es) na frota.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: waypoint {index} has ETA {eta:.3f} s, recomputed {expected:.3f} s.</source>
+      <translation>VANT {k}: o ponto de passagem {index} tem ETA de {eta:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: the route does not start and end at the base.</source>
+      <translation>VANT {k}: a rota não começa e termina na base.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: the waypoints of row {row} are not at that row's two ends.</source>
+      <translation>VANT {k}: os pontos de passagem da faixa {row} não estão nas duas extremidades dessa faixa.</translation>
+    </message>
+    <message>
+      <source>Row {row} is flown {times} times instead of once.</source>
+      <translation>A faixa {row} é percorrida {times} vezes em vez de uma só.</translation>
     </message>
     <message>
       <source>Checking the mission</source>
@@ -330,86 +410,6 @@
     <message>
       <source>The {solver} solver failed ({error}); try the other SOLVER.</source>
       <translation>O solver {solver} falhou ({error}); tente o outro SOLVER.</translation>
-    </message>
-    <message>
-      <source>setup delay</source>
-      <translation>atraso de preparação</translation>
-    </message>
-    <message>
-      <source>setup start</source>
-      <translation>início da preparação</translation>
-    </message>
-    <message>
-      <source>flight time</source>
-      <translation>tempo de voo</translation>
-    </message>
-    <message>
-      <source>length</source>
-      <translation>comprimento</translation>
-    </message>
-    <message>
-      <source>landing time</source>
-      <translation>horário de pouso</translation>
-    </message>
-    <message>
-      <source>UAV {k}: {what} is {reported:.6f}, recomputed {expected:.6f}.</source>
-      <translation>VANT {k}: {what} = {reported:.6f}, mas o valor recalculado é {expected:.6f}.</translation>
-    </message>
-    <message>
-      <source>Launch orders are {orders}, not 1 … {count}.</source>
-      <translation>As ordens de lançamento são {orders}, e não 1 … {count}.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: operator is {operator}, expected {expected}.</source>
-      <translation>VANT {k}: o operador é {operator}, mas era esperado {expected}.</translation>
-    </message>
-    <message>
-      <source>UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min.</source>
-      <translation>O VANT {k} voa {flight:.2f} min, mas sua bateria permite {battery:.2f} min.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: {count} waypoints cannot be base, row ends in pairs, base.</source>
-      <translation>VANT {k}: {count} pontos de passagem não podem formar a sequência base, extremidades de faixa em pares, base.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: its row list does not match its waypoints.</source>
-      <translation>VANT {k}: sua lista de faixas não corresponde aos seus pontos de passagem.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: waypoints {a} ({kind_a}, row {row_a}) and {b} ({kind_b}, row {row_b}) are not the two ends of one row.</source>
-      <translation>VANT {k}: os pontos de passagem {a} ({kind_a}, faixa {row_a}) e {b} ({kind_b}, faixa {row_b}) não são as duas extremidades de uma mesma faixa.</translation>
-    </message>
-    <message>
-      <source>The mission time is {reported:.3f} s, recomputed {expected:.3f} s.</source>
-      <translation>O tempo de missão é {reported:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
-    </message>
-    <message>
-      <source>The lower bound {lower:.3f} s is above the mission time {mission:.3f} s.</source>
-      <translation>O limite inferior de {lower:.3f} s é maior que o tempo de missão de {mission:.3f} s.</translation>
-    </message>
-    <message>
-      <source>The gap {gap:.6f} does not follow from the mission time and the lower bound.</source>
-      <translation>O gap {gap:.6f} não é coerente com o tempo de missão e o limite inferior.</translation>
-    </message>
-    <message>
-      <source>{name} flies {times} routes; the fleet has it {count} time(s).</source>
-      <translation>{name} voa {times} rotas, mas aparece {count} vez(es) na frota.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: waypoint {index} has ETA {eta:.3f} s, recomputed {expected:.3f} s.</source>
-      <translation>VANT {k}: o ponto de passagem {index} tem ETA de {eta:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: the route does not start and end at the base.</source>
-      <translation>VANT {k}: a rota não começa e termina na base.</translation>
-    </message>
-    <message>
-      <source>UAV {k}: the waypoints of row {row} are not at that row's two ends.</source>
-      <translation>VANT {k}: os pontos de passagem da faixa {row} não estão nas duas extremidades dessa faixa.</translation>
-    </message>
-    <message>
-      <source>Row {row} is flown {times} times instead of once.</source>
-      <translation>A faixa {row} é percorrida {times} vezes em vez de uma só.</translation>
     </message>
     <message>
       <source>install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 and later: apt install python3-shapely), or build shapely on the system GEOS: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (needs the GEOS development files, e.g. libgeos-dev)</source>

@@ -11,7 +11,7 @@ import sys
 from dataclasses import dataclass
 from importlib import import_module
 
-from .core.text import tr
+from .core.i18n import tr
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ import sys
 from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
-from .core.text import set_translator
+from .core.i18n import set_translator
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TRANSLATION_CONTEXT = "uavcoverage"

@@ -33,7 +33,7 @@ from qgis.PyQt.QtGui import QColor
 from qgis_session import REPO, stage_package
 
 stage_package()
-from uavcoverage.plugin.core.palette import uav_color
+from uavcoverage.plugin.core.export.palette import uav_color
 
 STYLES = REPO / "resources" / "styles"
 CATEGORIES = 12

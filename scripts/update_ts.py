@@ -1,7 +1,7 @@
 """Refresh a Qt .ts file from every ``tr("…")`` and ``tr_noop("…")`` literal in the plugin.
 
 Qt's pylupdate only knows Qt classes' ``self.tr``; the plugin translates through one function
-(``plugin.core.text.tr``, context ``uavcoverage``), core included, so this script reads the
+(``plugin.core.i18n.tr``, context ``uavcoverage``), core included, so this script reads the
 Python sources with ``ast`` instead. Existing translations are kept; strings no longer in the
 code are dropped; new ones are added as unfinished.
 

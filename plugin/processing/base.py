@@ -15,7 +15,7 @@ from qgis.core import Qgis, QgsProcessingAlgorithm, QgsProcessingException, QgsP
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.errors import PlanningError, SolveCancelled
-from ..core.text import tr
+from ..core.i18n import tr
 from ..dependencies import GEOMETRY, refusal_message
 from .compat import FLAG_ADVANCED
 from .styling import attach_post_processors, embed_default_styles

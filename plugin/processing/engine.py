@@ -9,7 +9,7 @@ Only ``str(error)`` of an import failure is kept, for the same reason.
 """
 
 try:
-    from ..core import area, crs, decomposition
+    from ..core.geometry import area, crs, decomposition
     from ..core.export import from_plan as export_plan
 
     GEOMETRY_ERROR = None
@@ -20,12 +20,14 @@ except ImportError as error:
 try:
     import pulp
 
-    from ..core import solve, solvers, validate
+    from ..core import planner
+    from ..core.mission import validate
+    from ..core.routing import backends
 
-    solvers.silence_highs_banner()
+    backends.silence_highs_banner()
     if hasattr(pulp, "set_v4_migration_warnings"):  # pulp 3.3: keep its PuLP-4 notices out of the QGIS log
         pulp.set_v4_migration_warnings(False)
     SOLVER_ERROR = None
 except ImportError as error:
-    pulp = solve = solvers = validate = None
+    pulp = planner = backends = validate = None
     SOLVER_ERROR = str(error)

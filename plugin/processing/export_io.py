@@ -7,8 +7,8 @@ from qgis.core import QgsCoordinateReferenceSystem, QgsCoordinateTransform, QgsG
 
 from ..core.errors import PlanningError
 from ..core.export import ExportMission, ExportRoute, ExportWaypoint
-from ..core.palette import uav_color
-from ..core.text import tr
+from ..core.export.palette import uav_color
+from ..core.i18n import tr
 from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
 
 

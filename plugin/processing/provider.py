@@ -5,7 +5,7 @@ import os
 from qgis.core import QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
-from ..core.text import tr
+from ..core.i18n import tr
 from ..metadata import plugin_version
 from .base import ICON_PATH
 

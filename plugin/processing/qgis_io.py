@@ -4,7 +4,7 @@ from __future__ import annotations
 from qgis.core import QgsFeatureRequest, QgsGeometry, QgsLineString, QgsPoint
 
 from ..core.errors import PlanningError
-from ..core.text import tr
+from ..core.i18n import tr
 from . import engine
 
 

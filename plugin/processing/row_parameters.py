@@ -14,8 +14,8 @@ from qgis.core import (
     QgsProcessingParameterNumber,
 )
 
-from ..core.camera import Camera, check_overlap, footprint_width, trigger_spacing
-from ..core.text import tr
+from ..core.geometry.camera import Camera, check_overlap, footprint_width, trigger_spacing
+from ..core.i18n import tr
 from . import engine
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_POLYGON
 from .qgis_io import crs_text, source_geometries

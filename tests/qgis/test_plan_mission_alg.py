@@ -182,7 +182,7 @@ def test_cancel_stops_the_solver_within_seconds(plugin):
 
 def test_rendered_picture_shows_every_uav_colour(sample_plan, tmp_path):
     from qgis.PyQt.QtGui import QColor, QImage
-    from uavcoverage.plugin.core.palette import uav_color
+    from uavcoverage.plugin.core.export.palette import uav_color
     from uavcoverage.plugin.processing.render import render_layers
 
     _, result = sample_plan

@@ -1,7 +1,7 @@
 """The plugin loads the compiled Portuguese catalogue when QGIS runs in Brazilian Portuguese."""
 
 from qgis.core import QgsApplication, QgsSettings
-from uavcoverage.plugin.core import text
+from uavcoverage.plugin.core import i18n as text
 from uavcoverage.plugin.plugin import UavCoveragePlugin, translation_file
 
 

@@ -1,6 +1,6 @@
 """Hand-built rows for routing tests (the decomposition has its own tests)."""
 
-from uavcoverage.plugin.core.rows import Row
+from uavcoverage.plugin.core.geometry.rows import Row
 
 
 def triangle(rows: int, width: float = 600.0, spacing: float = 100.0) -> tuple[Row, ...]:

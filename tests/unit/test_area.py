@@ -3,7 +3,7 @@
 import pytest
 import shapely
 from shapely.geometry import LineString, Point, Polygon
-from uavcoverage.plugin.core.area import combine_areas, from_wkb
+from uavcoverage.plugin.core.geometry.area import combine_areas, from_wkb
 from uavcoverage.plugin.core.errors import PlanningError
 
 

@@ -3,7 +3,7 @@
 import math
 
 import pytest
-from uavcoverage.plugin.core.camera import (
+from uavcoverage.plugin.core.geometry.camera import (
     Camera,
     check_overlap,
     footprint_length,

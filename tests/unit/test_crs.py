@@ -6,8 +6,8 @@ import pytest
 import shapely
 from shapely import affinity
 from shapely.geometry import Point, Polygon, box
-from uavcoverage.plugin.core.crs import LocalFrame, local_frame_for, utm_crs_for
-from uavcoverage.plugin.core.decomposition import decompose
+from uavcoverage.plugin.core.geometry.crs import LocalFrame, local_frame_for, utm_crs_for
+from uavcoverage.plugin.core.geometry.decomposition import decompose
 from uavcoverage.plugin.core.errors import PlanningError
 
 UTM_23S = "EPSG:32723"   # Minas Gerais, Brazil: 48° W to 42° W, south

@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 from shapely import affinity
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
 from shapely.ops import unary_union
-from uavcoverage.plugin.core.camera import Camera, footprint_width
-from uavcoverage.plugin.core.decomposition import (
+from uavcoverage.plugin.core.geometry.camera import Camera, footprint_width
+from uavcoverage.plugin.core.geometry.decomposition import (
     decompose,
     minimum_width,
     uncovered_area,

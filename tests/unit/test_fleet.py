@@ -2,7 +2,7 @@
 
 import pytest
 from uavcoverage.plugin.core.errors import PlanningError
-from uavcoverage.plugin.core.fleet import Fleet, Uav
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 
 MINUTE = 60.0
 

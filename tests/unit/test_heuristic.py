@@ -11,9 +11,9 @@ from itertools import combinations, pairwise, permutations, product
 import numpy as np
 import pytest
 from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
-from uavcoverage.plugin.core import heuristic
-from uavcoverage.plugin.core.fleet import Fleet, Uav
-from uavcoverage.plugin.core.graph import (
+from uavcoverage.plugin.core.routing import heuristic
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.routing.graph import (
     EuclideanTransit,
     end_node,
     node_points,
@@ -21,9 +21,9 @@ from uavcoverage.plugin.core.graph import (
     start_node,
     travel_times,
 )
-from uavcoverage.plugin.core.heuristic import heuristic_tours
-from uavcoverage.plugin.core.milp import RoutingInstance, RoutingResult, contiguous_tours
-from uavcoverage.plugin.core.rows import Row
+from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
+from uavcoverage.plugin.core.routing.paper_model import RoutingInstance, RoutingResult, contiguous_tours
+from uavcoverage.plugin.core.geometry.rows import Row
 
 MINUTE = 60.0
 

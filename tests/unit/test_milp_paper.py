@@ -10,15 +10,15 @@ from math import ceil, hypot
 import numpy as np
 import pytest
 from row_shapes import triangle
-from uavcoverage.plugin.core.fleet import Fleet
-from uavcoverage.plugin.core.graph import EuclideanTransit, node_points, travel_times
-from uavcoverage.plugin.core.milp import (
+from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
+from uavcoverage.plugin.core.routing.paper_model import (
     RoutingInstance,
     RoutingResult,
     contiguous_tours,
     solve_paper_model,
 )
-from uavcoverage.plugin.core.plan import (
+from uavcoverage.plugin.core.mission.plan import (
     BASE,
     ROW_END,
     ROW_START,
@@ -27,8 +27,8 @@ from uavcoverage.plugin.core.plan import (
     UavRoute,
     Waypoint,
 )
-from uavcoverage.plugin.core.rows import Row
-from uavcoverage.plugin.core.validate import validate_plan
+from uavcoverage.plugin.core.geometry.rows import Row
+from uavcoverage.plugin.core.mission.validate import validate_plan
 
 MINUTE = 60.0
 

@@ -5,7 +5,7 @@ from itertools import combinations
 
 import pytest
 from uavcoverage.plugin.core.errors import PlanningError
-from uavcoverage.plugin.core.palette import PALETTE, is_hex_color, kml_color, uav_color
+from uavcoverage.plugin.core.export.palette import PALETTE, is_hex_color, kml_color, uav_color
 
 
 def _rgb(hex_color: str) -> tuple[float, float, float]:

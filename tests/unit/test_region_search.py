@@ -7,9 +7,9 @@ import pytest
 from test_bounds import brute_force_optimum
 from test_heuristic import as_result, geometric, ragged
 from test_milp_paper import check_as_plan
-from uavcoverage.plugin.core.fleet import Fleet
-from uavcoverage.plugin.core.graph import end_node, start_node
-from uavcoverage.plugin.core.region_search import improve_regions
+from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.routing.graph import end_node, start_node
+from uavcoverage.plugin.core.routing.region_search import improve_regions
 
 
 def never() -> bool:

@@ -10,21 +10,21 @@ import numpy as np
 import pytest
 from recording import RecordingProgress
 from row_shapes import triangle
-from uavcoverage.plugin.core import solve as solve_module
+from uavcoverage.plugin.core import planner as solve_module
 from uavcoverage.plugin.core.errors import (
     InfeasibleMission,
     PlanningError,
     SolveCancelled,
 )
-from uavcoverage.plugin.core.fleet import Fleet, Uav
-from uavcoverage.plugin.core.milp import (
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.routing.paper_model import (
     RoutingInstance,
     RoutingResult,
     solve_paper_model,
 )
-from uavcoverage.plugin.core.rows import Row
-from uavcoverage.plugin.core.solve import SolveOptions, plan_mission
-from uavcoverage.plugin.core.validate import validate_plan
+from uavcoverage.plugin.core.geometry.rows import Row
+from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.mission.validate import validate_plan
 
 MINUTE = 60.0
 

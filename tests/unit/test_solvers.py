@@ -13,7 +13,7 @@ import numpy as np
 import pulp
 import pytest
 import uavcoverage
-from uavcoverage.plugin.core import solvers
+from uavcoverage.plugin.core.routing import backends as solvers
 from uavcoverage.plugin.core.errors import PlanningError, SolveCancelled
 
 SOLVER_NAMES = ["highs", "cbc"]
@@ -205,7 +205,7 @@ def test_missing_cbc_says_what_to_install(monkeypatch):
 def test_the_highs_banner_is_silenced():
     # a fresh process: the banner comes with its first Highs() only
     package_root = Path(uavcoverage.__path__[0]).parent
-    script = ("from uavcoverage.plugin.core import solvers\n"
+    script = ("from uavcoverage.plugin.core.routing import backends as solvers\n"
               "solvers.silence_highs_banner(); solvers.silence_highs_banner()\n"
               "import highspy; highspy.Highs()\n"
               "print('done')\n")

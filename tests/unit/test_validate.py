@@ -5,8 +5,8 @@ from itertools import pairwise
 from math import hypot
 
 import pytest
-from uavcoverage.plugin.core.fleet import Fleet, Uav
-from uavcoverage.plugin.core.plan import (
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.mission.plan import (
     BASE,
     ROW_END,
     ROW_START,
@@ -15,8 +15,8 @@ from uavcoverage.plugin.core.plan import (
     UavRoute,
     Waypoint,
 )
-from uavcoverage.plugin.core.rows import Row
-from uavcoverage.plugin.core.validate import validate_plan
+from uavcoverage.plugin.core.geometry.rows import Row
+from uavcoverage.plugin.core.mission.validate import validate_plan
 
 ROWS = (Row(1, (0.0, 50.0), (400.0, 50.0), 1), Row(2, (0.0, 150.0), (400.0, 150.0), 2),
         Row(3, (0.0, 250.0), (400.0, 250.0), 3))

@@ -13,9 +13,9 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import BinaryIO
 
-from ..palette import kml_color
-from ..plan import ROW_END, ROW_START
-from ..text import tr
+from .palette import kml_color
+from ..mission.plan import ROW_END, ROW_START
+from ..i18n import tr
 from .records import (
     ExportMission,
     ExportRoute,

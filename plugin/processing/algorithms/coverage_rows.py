@@ -8,8 +8,8 @@ from qgis.core import (
     QgsProcessingParameterFeatureSink,
 )
 
-from ...core.camera import ground_sample_distance_cm
-from ...core.text import tr, tr_noop
+from ...core.geometry.camera import ground_sample_distance_cm
+from ...core.i18n import tr, tr_noop
 from ..base import UavAlgorithm
 from ..compat import FAST_INSERT, SOURCE_LINE, WKB_LINESTRING
 from ..fields import ROW_FIELDS, make_fields

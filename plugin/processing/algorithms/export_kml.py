@@ -7,7 +7,7 @@ from qgis.core import (
 )
 
 from ...core.export import write_kml
-from ...core.text import tr, tr_noop
+from ...core.i18n import tr, tr_noop
 from ..base import UavAlgorithm
 from ..compat import SOURCE_LINE, SOURCE_POINT, SOURCE_POLYGON
 from ..export_io import mission_from_layers

@@ -9,7 +9,7 @@ from qgis.core import (
 )
 
 from ...core.export import mission_file_name, write_mavlink_waypoints, write_qgc_plan
-from ...core.text import tr, tr_noop
+from ...core.i18n import tr, tr_noop
 from ..base import UavAlgorithm
 from ..export_io import mission_from_layers
 from .export_kml import add_plan_layer_parameters

@@ -19,7 +19,7 @@ from qgis.core import (
 )
 
 from ...core.export import write_kml
-from ...core.text import tr, tr_noop
+from ...core.i18n import tr, tr_noop
 from ...dependencies import GEOMETRY, SOLVERS
 from .. import engine
 from ..base import FeedbackProgress, UavAlgorithm
@@ -89,10 +89,10 @@ class PlanMissionAlgorithm(UavAlgorithm):
 
     def solve_options(self, parameters, context):
         solver = SOLVER_NAMES[self.parameterAsEnum(parameters, "SOLVER", context)]
-        if solver not in engine.solvers.available_solvers():
+        if solver not in engine.backends.available_solvers():
             raise QgsProcessingException(tr("SOLVER: {solver} is not available here; choose CBC, or install "
                                             "highspy for HiGHS.").format(solver=solver))
-        return engine.solve.SolveOptions(
+        return engine.planner.SolveOptions(
             avoid_diagonals=self.parameterAsBool(parameters, "AVOID_DIAGONALS", context),
             balancing=BALANCING[self.parameterAsEnum(parameters, "BALANCING", context)],
             solver=solver,
@@ -111,7 +111,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         options = self.solve_options(parameters, context)
         feedback.pushInfo(tr("{rows} rows; solving the routing problem for up to {uavs} UAVs…").format(
             rows=len(rows), uavs=fleet.size))
-        plan = engine.solve.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0))
+        plan = engine.planner.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0))
         report = engine.validate.validate_plan(plan, rows, fleet)
         if not report.ok:
             raise QgsProcessingException(tr("The plan failed its independent check: {problems}").format(

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .fleet import Uav
-from .rows import Point
+from ..geometry.rows import Point
 
 BASE = "base"
 ROW_START = "row_start"

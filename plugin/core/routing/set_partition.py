@@ -30,11 +30,11 @@ from itertools import pairwise
 import numpy as np
 import pulp
 
-from .errors import SolveCancelled
+from ..errors import SolveCancelled
 from .graph import row_count
-from .milp import RoutingInstance, RoutingResult
-from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
-from .subset_tours import TooManyTours, TourTable, quickest_tour, tour_table
+from .paper_model import RoutingInstance, RoutingResult
+from .backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
+from .held_karp import TooManyTours, TourTable, quickest_tour, tour_table
 
 MAX_TABLE_STATES = 8_000_000
 """Largest layer of the tour enumeration, in (set, pass) values (8 bytes each)."""

@@ -20,8 +20,8 @@ import pyproj
 import shapely
 from pyproj.exceptions import CRSError
 
-from .errors import PlanningError
-from .text import tr
+from ..errors import PlanningError
+from ..i18n import tr
 
 WGS84 = "EPSG:4326"
 MAX_SCALE_ERROR = 0.01

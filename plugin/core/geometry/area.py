@@ -8,8 +8,8 @@ import shapely
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .errors import PlanningError
-from .text import tr
+from ..errors import PlanningError
+from ..i18n import tr
 
 
 def from_wkb(data: bytes) -> BaseGeometry:

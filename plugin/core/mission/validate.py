@@ -15,8 +15,8 @@ from math import ceil, hypot
 
 from .fleet import Fleet
 from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
-from .rows import Point, Row
-from .text import tr
+from ..geometry.rows import Point, Row
+from ..i18n import tr
 
 LegTime = Callable[[UavRoute, Waypoint, Waypoint], float]
 """Seconds the route's UAV needs from one waypoint to the next."""

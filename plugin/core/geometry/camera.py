@@ -11,8 +11,8 @@ from dataclasses import dataclass
 from math import isfinite
 from numbers import Real
 
-from .errors import PlanningError
-from .text import tr
+from ..errors import PlanningError
+from ..i18n import tr
 
 
 def _is_positive(value) -> bool:

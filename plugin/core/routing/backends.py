@@ -41,8 +41,8 @@ import numpy as np
 import pulp
 from pulp.apis import coin_api
 
-from .errors import PlanningError, SolveCancelled
-from .text import tr
+from ..errors import PlanningError, SolveCancelled
+from ..i18n import tr
 
 try:
     import highspy

@@ -52,10 +52,10 @@ import pulp
 from .bounds import count_bounds, least_flights
 from .graph import BASE_NODE, end_node, path_time, row_count, start_node
 from .heuristic import heuristic_tours
-from .milp import DEFAULT_RHO, OBJECTIVES, RoutingInstance, RoutingResult, bound_on_mission_time
+from .paper_model import DEFAULT_RHO, OBJECTIVES, RoutingInstance, RoutingResult, bound_on_mission_time
 from .region_search import improve_regions
-from .solvers import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
-from .tour_partition import solve_by_partition
+from .backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
+from .set_partition import solve_by_partition
 
 MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14)."""

@@ -7,8 +7,8 @@ Times are seconds, speeds metres per second. UAV ``k`` (1-based) is the k-th lau
 from dataclasses import dataclass
 from math import ceil, isfinite
 
-from .errors import PlanningError
-from .text import tr
+from ..errors import PlanningError
+from ..i18n import tr
 
 
 @dataclass(frozen=True)

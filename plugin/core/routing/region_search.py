@@ -21,8 +21,8 @@ from itertools import combinations
 import numpy as np
 
 from .graph import BASE_NODE
-from .milp import RoutingInstance
-from .tour_partition import solve_by_partition
+from .paper_model import RoutingInstance
+from .set_partition import solve_by_partition
 
 REGION_ROWS = 14
 """Most rows re-solved at once (the tour listing stays well under a second)."""

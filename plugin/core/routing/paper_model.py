@@ -43,7 +43,7 @@ from .graph import (
     row_count,
     start_node,
 )
-from .solvers import INFEASIBLE, NO_SOLUTION, ProgressHook, make_solver, solve
+from .backends import INFEASIBLE, NO_SOLUTION, ProgressHook, make_solver, solve
 
 OBJECTIVES = ("minmax", "minmax+count", "minmax+mean")
 DEFAULT_RHO = 0.01

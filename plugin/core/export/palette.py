@@ -7,8 +7,8 @@ vanish over vegetation and bare soil.
 
 import re
 
-from .errors import PlanningError
-from .text import tr
+from ..errors import PlanningError
+from ..i18n import tr
 
 PALETTE: tuple[str, ...] = (
     "#ffff00",  # yellow

@@ -1,0 +1,416 @@
+"""Plan a mission: explain impossible missions in words, solve the MILP of eqs. 5–16 with the
+balancing of §3.2, and build the :class:`MissionPlan` (routes, waypoints, launch schedule).
+
+Iterative balancing (§3.2, second strategy): solve; fix the route of the UAV that lands last;
+remove that UAV and its rows; solve again for the other rows and UAVs, each keeping its own
+setup delay; repeat until every row is assigned. Safeguards beyond the paper keep the result
+as good as the first round even when the time budget cuts a later round short:
+
+- a later round starts from the previous round's routes for its UAVs and rows; if it still
+  finds nothing, or something slower, it is dropped and those previous routes are kept;
+- each fixed route is re-solved alone with its own rows (a one-UAV model), so ties for the
+  longest time or an unproven round cannot leave a route longer than it needs to be.
+
+Formulations (issue 6): "strong" (the default) solves every round with
+:func:`.strong_model.solve_strong_model`, which starts from the plan of :mod:`.heuristic`,
+adds the bound of :mod:`.bounds` and returns the heuristic plan, with its gap, whenever the
+MILP finds nothing better; "paper" solves eqs. 5–16 exactly as the paper writes them
+(:func:`.milp.solve_paper_model` without its valid inequalities). The progress bar moves as
+the best plan and the bound of a round close in on each other.
+
+The plan numbers launched UAVs 1 … m in launch order. When a balancing round leaves a UAV of
+the fleet table unused while a later one flies, the later one simply launches earlier
+(its setup delay is t_s·ceil(rank/O)), which only shortens the mission.
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from itertools import pairwise
+from math import ceil, hypot
+
+import numpy as np
+
+from .errors import InfeasibleMission, PlanningError, SolveCancelled
+from .mission.fleet import Fleet
+from .routing.graph import (
+    BASE_NODE,
+    EuclideanTransit,
+    TransitModel,
+    end_node,
+    flight_lower_bound,
+    node_points,
+    path_time,
+    shortest_times_from,
+    start_node,
+    travel_times,
+)
+from .routing.paper_model import RoutingInstance, RoutingResult, solve_paper_model
+from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
+from .progress import NullProgress, Progress
+from .geometry.rows import Point, Row
+from .routing.backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, make_solver
+from .routing.strong_model import solve_strong_model
+from .i18n import tr
+from .mission.validate import validate_plan
+
+BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
+FORMULATIONS = ("strong", "paper")
+_OBJECTIVE = {"iterative": "minmax", "none": "minmax",
+              "weighted_count": "minmax+count", "weighted_mean": "minmax+mean"}
+_FIRST_ROUND_SHARE = 0.7
+_LATER_ROUND_SHARE = 0.5
+_POLISH_SHARE = 0.25
+_MIN_ROUND_S = 0.05
+_WORSE = 1e-6
+
+
+@dataclass(frozen=True)
+class SolveOptions:
+    avoid_diagonals: bool = True
+    """Eqs. 13–14: legs between rows never cross the area."""
+    balancing: str = "iterative"
+    """"iterative" (§3.2, second strategy), "none" (eq. 5 alone), "weighted_count" (V + ρ·m)
+    or "weighted_mean" (V + ρ·mean(T_k)), the first strategy of §3.2."""
+    solver: str = "highs"
+    """"highs" or "cbc"."""
+    time_limit_s: float = 60.0
+    """For the whole planning run, every balancing round included."""
+    mip_gap: float = 0.0
+    """Relative gap at which a solve may stop."""
+    uav_count: int | None = None
+    """Force the number of UAVs launched (eq. 15); None lets the planner choose."""
+    formulation: str = "strong"
+    """"strong" (heuristic start, bounds, the model of :mod:`.strong_model`) or "paper"
+    (eqs. 5–16 as the paper writes them)."""
+
+
+_NO_PROGRESS = NullProgress()
+_STRAIGHT_LINES = EuclideanTransit()
+
+
+@dataclass
+class _Budget:
+    deadline: float
+
+    def remaining(self) -> float:
+        return self.deadline - time.monotonic()
+
+    def share(self, fraction: float) -> float:
+        return max(self.remaining() * fraction, _MIN_ROUND_S)
+
+
+def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveOptions = SolveOptions(),
+                 progress: Progress = _NO_PROGRESS, transit: TransitModel = _STRAIGHT_LINES,
+                 times: np.ndarray | None = None) -> MissionPlan:
+    """Plan the minimum-time coverage of ``rows`` by ``fleet`` launched from ``base`` (§3.2).
+
+    ``times`` (M, N, N) seconds replaces the travel times the geometry and ``transit`` would
+    give (node numbering of :mod:`.graph`); lengths still come from the geometry. Raises
+    :class:`InfeasibleMission` or :class:`PlanningError` with a message for the user, and
+    :class:`SolveCancelled` when ``progress`` is cancelled.
+    """
+    rows = tuple(rows)
+    _check_request(rows, fleet, options)
+    progress.report(0.0, tr("Checking the mission"))
+    if times is None:
+        times = travel_times(node_points(base, rows), fleet, transit)
+    times = np.asarray(times, dtype=float)
+    if times.shape != (fleet.size, 2 * len(rows) + 1, 2 * len(rows) + 1):
+        raise ValueError(f"times must be (M, N, N) with M = {fleet.size}, N = {2 * len(rows) + 1}; "
+                         f"got {times.shape}")
+    _explain_infeasible(rows, fleet, times)
+    _raise_if_canceled(progress)
+    budget = _Budget(time.monotonic() + options.time_limit_s)
+    progress = _Monotone(progress)
+    problem = _Problem(times, fleet, options, progress, budget)
+    if options.balancing == "iterative":
+        tours, status, first = problem.balance(len(rows))
+    else:
+        progress.report(0.05, tr("Solving the routing problem"))
+        first = problem.solve_round(list(range(fleet.size)), list(range(1, len(rows) + 1)),
+                                    options.uav_count, budget.share(1.0))
+        problem.raise_if_unsolved(first)
+        tours, status = problem.launched(first), first.status
+    progress.report(0.95, tr("Building the plan"))
+    plan = _build_plan(rows, base, fleet, times, tours, status, first.lower_bound_s)
+    _self_check(plan, sorted(tours), rows, fleet, times)
+    progress.report(1.0, "")
+    return plan
+
+
+def _check_request(rows: tuple[Row, ...], fleet: Fleet, options: SolveOptions) -> None:
+    if not rows:
+        raise PlanningError(tr("There are no rows to fly: check the area (INPUT) and the camera settings."),
+                            "INPUT")
+    if len({row.row_id for row in rows}) != len(rows):
+        raise ValueError("row ids must be unique")
+    make_solver(options.solver, options.time_limit_s, options.mip_gap, lambda: False)  # SOLVER, TIME_LIMIT…
+    if options.formulation not in FORMULATIONS:
+        raise PlanningError(tr('Unknown FORMULATION "{name}": choose strong or paper.').format(
+            name=options.formulation), "FORMULATION")
+    if options.balancing not in BALANCING:
+        raise PlanningError(tr('Unknown BALANCING "{name}": choose iterative, none, weighted_count or '
+                               'weighted_mean.').format(name=options.balancing), "BALANCING")
+    count = options.uav_count
+    if count is not None and not 1 <= count <= fleet.size:
+        raise PlanningError(tr("UAV_COUNT must be from 1 to MAX_UAVS ({uavs}).").format(uavs=fleet.size),
+                            "UAV_COUNT")
+    if count is not None and count > len(rows):
+        raise PlanningError(tr("UAV_COUNT asks for {count} UAVs but there are only {rows} rows, and each "
+                               "launched UAV flies at least one: lower UAV_COUNT.").format(
+                                   count=count, rows=len(rows)), "UAV_COUNT")
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 60:.1f}"
+
+
+def _explain_infeasible(rows: tuple[Row, ...], fleet: Fleet, times: np.ndarray) -> None:
+    """Raise :class:`InfeasibleMission` when eq. 8 obviously cannot hold, before any solve."""
+    batteries = np.array([uav.max_flight_s for uav in fleet.uavs])
+    longest = int(np.argmax(batteries))
+    trips = np.empty((fleet.size, len(rows)))
+    for k in range(fleet.size):
+        outbound = shortest_times_from(times[k], BASE_NODE)
+        inbound = shortest_times_from(times[k].T, BASE_NODE)
+        for index in range(len(rows)):
+            s, e = start_node(index + 1), end_node(index + 1)
+            trips[k, index] = min(outbound[s] + times[k, s, e] + inbound[e],
+                                  outbound[e] + times[k, e, s] + inbound[s])
+    for index, row in enumerate(rows):
+        if np.all(trips[:, index] > batteries):
+            raise InfeasibleMission(
+                tr("Row {row} needs {need} min of flight (base → row → base), the longest battery allows "
+                   "{battery} min. Raise MAX_FLIGHT_TIME, choose a BASE closer to the area, or a SWEEP_ANGLE "
+                   "that gives shorter rows.").format(
+                    row=row.row_id, need=_minutes(trips[longest, index]),
+                    battery=_minutes(batteries[longest])),
+                "MAX_FLIGHT_TIME")
+    need = flight_lower_bound(times, 1)
+    capacity = float(batteries.sum())
+    if need > capacity:
+        uavs = fleet.size + ceil((need - capacity) / batteries[longest])
+        raise InfeasibleMission(
+            tr("The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs "
+               "allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is "
+               "{fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, or cover a smaller area.").format(
+                need=_minutes(need), fleet=fleet.size, capacity=_minutes(capacity), uavs=uavs),
+            "MAX_UAVS")
+
+
+def _raise_if_canceled(progress: Progress) -> None:
+    if progress.is_canceled():
+        raise SolveCancelled()
+
+
+class _Problem:
+    """The mission's full travel times and setup delays, solved on subsets of UAVs and rows."""
+
+    def __init__(self, times: np.ndarray, fleet: Fleet, options: SolveOptions, progress: Progress,
+                 budget: _Budget):
+        self.times = times
+        self.delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
+        self.batteries = np.array([uav.max_flight_s for uav in fleet.uavs], dtype=float)
+        self.options = options
+        self.progress = progress
+        self.budget = budget
+
+    def land_time(self, slot: int, tour: tuple[int, ...]) -> float:
+        """T_k of eq. 6 in full node indices."""
+        return float(self.delays[slot]) + path_time(self.times[slot], tour)
+
+    def mission_time(self, tours: dict[int, tuple[int, ...]]) -> float:
+        return max(self.land_time(slot, tour) for slot, tour in tours.items())
+
+    def solve_round(self, slots: list[int], positions: list[int], uav_count: int | None, time_limit_s: float,
+                    objective: str | None = None,
+                    start: dict[int, tuple[int, ...]] | None = None) -> RoutingResult:
+        """Solve eqs. 5–16 for these UAV slots and row positions, from ``start`` tours when given.
+
+        Tours (of ``start`` and of the result) are in the full numbering: slot k's tour at
+        index k of the result, () for slots not launched or not in ``slots``.
+        """
+        whole = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals)
+        instance, nodes = whole.restricted(slots, positions, uav_count)
+        initial = None
+        if start is not None:
+            local = {node: index for index, node in enumerate(nodes)}
+            initial = tuple(tuple(local[node] for node in start.get(slot, ())) for slot in slots)
+        objective = objective or _OBJECTIVE[self.options.balancing]
+        hook = self._progress_hook(len(positions) / ((self.times.shape[1] - 1) // 2))
+        if self.options.formulation == "strong":
+            result = solve_strong_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
+                                        self.progress.is_canceled, objective, initial_tours=initial,
+                                        on_progress=hook)
+        else:
+            result = solve_paper_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
+                                       self.progress.is_canceled, objective, initial_tours=initial,
+                                       valid_inequalities=False, on_progress=hook)
+        full: list[tuple[int, ...]] = [()] * self.times.shape[0]
+        for slot, tour in zip(slots, result.tours):
+            full[slot] = tuple(nodes[i] for i in tour)
+        return RoutingResult(tuple(full), result.objective_s, result.lower_bound_s, result.status, result.gap)
+
+    def _progress_hook(self, share: float):
+        """Report a round's progress: its share of the bar filled as bound / best plan → 1."""
+        start = self.progress.fraction
+        span = (0.95 - start) * min(max(share, 0.0), 1.0)
+
+        def hear(best: float, bound: float) -> None:
+            if not (np.isfinite(best) and np.isfinite(bound)) or best <= 0:
+                return
+            closed = min(max(bound / best, 0.0), 1.0)
+            self.progress.report(start + span * closed,
+                                 tr("Best plan {best:.2f} min, proven bound {bound:.2f} min").format(
+                                     best=best / 60.0, bound=max(bound, 0.0) / 60.0))
+        return hear
+
+    def raise_if_unsolved(self, result: RoutingResult) -> None:
+        """Explain a first round that found no plan: a proven infeasibility or the time limit."""
+        uav_count = self.options.uav_count
+        if result.status == INFEASIBLE and uav_count is not None:
+            raise InfeasibleMission(
+                tr("No plan with exactly {count} UAVs flies every row within the batteries: change UAV_COUNT "
+                   "(or leave it empty to let the planner choose), or raise MAX_FLIGHT_TIME.").format(
+                    count=uav_count), "UAV_COUNT")
+        if result.status == INFEASIBLE:
+            raise InfeasibleMission(
+                tr("No plan flies every row within the batteries ({battery} min of flight at most): raise "
+                   "MAX_FLIGHT_TIME or MAX_UAVS, or choose a BASE closer to the area.").format(
+                    battery=_minutes(float(self.batteries.max()))), "MAX_FLIGHT_TIME")
+        if result.status == NO_SOLUTION:
+            raise PlanningError(
+                tr("No plan was found within the time limit of {seconds:g} s; raise TIME_LIMIT.").format(
+                    seconds=self.options.time_limit_s), "TIME_LIMIT")
+
+    @staticmethod
+    def launched(result: RoutingResult) -> dict[int, tuple[int, ...]]:
+        return {slot: tour for slot, tour in enumerate(result.tours) if tour}
+
+    def balance(self, row_total: int) -> tuple[dict[int, tuple[int, ...]], str, RoutingResult]:
+        """The iterative balancing of §3.2: (tours by slot, overall status, first round)."""
+        slots = list(range(self.times.shape[0]))
+        positions = list(range(1, row_total + 1))
+        uav_count = self.options.uav_count
+        fixed: dict[int, tuple[int, ...]] = {}
+        statuses: list[str] = []
+        previous: dict[int, tuple[int, ...]] = {}
+        first: RoutingResult | None = None
+        while True:
+            _raise_if_canceled(self.progress)
+            self.progress.report(0.05 + 0.9 * (row_total - len(positions)) / row_total,
+                                 tr("Solving the routing problem, round {round}").format(
+                                     round=len(statuses) + 1))
+            if first is not None and self.budget.remaining() < _MIN_ROUND_S:
+                fixed.update(previous)
+                statuses.append(TIME_LIMIT)
+                break
+            if len(slots) == 1:
+                share = 1.0
+            else:
+                share = _FIRST_ROUND_SHARE if first is None else _LATER_ROUND_SHARE
+            result = self.solve_round(slots, positions, uav_count, self.budget.share(share),
+                                      start=previous if first is not None else None)
+            tours = self.launched(result)
+            if first is None:
+                self.raise_if_unsolved(result)
+                first = result
+            elif not tours or self.mission_time(tours) > self.mission_time(previous) * (1 + _WORSE):
+                fixed.update(previous)
+                statuses.append(TIME_LIMIT)
+                break
+            statuses.append(result.status)
+            if len(tours) == 1:
+                fixed.update(tours)
+                break
+            critical = max(tours, key=lambda slot: (self.land_time(slot, tours[slot]), slot))
+            fixed[critical] = self._polish(critical, tours[critical])
+            previous = {slot: tour for slot, tour in tours.items() if slot != critical}
+            slots.remove(critical)
+            flown = {(node + 1) // 2 for node in tours[critical] if node != BASE_NODE}
+            positions = [p for p in positions if p not in flown]
+            uav_count = uav_count - 1 if uav_count is not None else None
+        status = OPTIMAL if all(s == OPTIMAL for s in statuses) else TIME_LIMIT
+        return fixed, status, first
+
+    def _polish(self, slot: int, tour: tuple[int, ...]) -> tuple[int, ...]:
+        """The quickest tour for ``slot`` over the rows of ``tour`` (never slower than ``tour``)."""
+        positions = sorted({(node + 1) // 2 for node in tour if node != BASE_NODE})
+        result = self.solve_round([slot], positions, None, self.budget.share(_POLISH_SHARE), "minmax",
+                                  start={slot: tour})
+        better = result.tours[slot]
+        if better and self.land_time(slot, better) < self.land_time(slot, tour):
+            return better
+        return tour
+
+
+class _Monotone:
+    """Passes progress on, never letting the bar go back."""
+
+    def __init__(self, progress: Progress):
+        self.inner = progress
+        self.fraction = 0.0
+
+    def is_canceled(self) -> bool:
+        return self.inner.is_canceled()
+
+    def report(self, fraction: float, message: str = "") -> None:
+        self.fraction = max(self.fraction, fraction)
+        self.inner.report(self.fraction, message)
+
+
+def _build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,
+                tours: dict[int, tuple[int, ...]], status: str, lower_bound_s: float | None) -> MissionPlan:
+    """Routes for the launched slots (ascending), numbered 1 … m in launch order, with ETAs."""
+    routes = []
+    for launch_order, slot in enumerate(sorted(tours), start=1):
+        tour = tours[slot]
+        delay = fleet.setup_delay(launch_order)
+        etas = delay + np.concatenate(([0.0], np.cumsum([times[slot, a, b] for a, b in pairwise(tour)])))
+        waypoints = [Waypoint(BASE, base, None, float(etas[0]))]
+        visits = []
+        for index in range(1, len(tour) - 1, 2):
+            position = (tour[index] + 1) // 2
+            row = rows[position - 1]
+            reversed_ = tour[index] == end_node(position)
+            first, second = (row.end, row.start) if reversed_ else (row.start, row.end)
+            waypoints.append(Waypoint(ROW_START, first, row.row_id, float(etas[index])))
+            waypoints.append(Waypoint(ROW_END, second, row.row_id, float(etas[index + 1])))
+            visits.append(RowVisit(row.row_id, reversed_))
+        waypoints.append(Waypoint(BASE, base, None, float(etas[-1])))
+        length = sum(hypot(q.xy[0] - p.xy[0], q.xy[1] - p.xy[1]) for p, q in pairwise(waypoints))
+        routes.append(UavRoute(
+            launch_order=launch_order, uav=fleet.uavs[slot],
+            operator=(launch_order - 1) % fleet.operators + 1,
+            setup_start_s=fleet.setup_time_s * (ceil(launch_order / fleet.operators) - 1),
+            setup_delay_s=delay, flight_time_s=path_time(times[slot], tour), length_m=length,
+            rows=tuple(visits), waypoints=tuple(waypoints)))
+    mission = max(route.land_s for route in routes)
+    if lower_bound_s is None:
+        return MissionPlan(base, tuple(routes), status, None, None)
+    lower = min(lower_bound_s, mission)
+    gap = (mission - lower) / mission if mission > 0 else 0.0
+    return MissionPlan(base, tuple(routes), status, gap, lower)
+
+
+def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], fleet: Fleet,
+                times: np.ndarray) -> None:
+    """Run the independent validator on the plan, with the travel times the solver used."""
+    slot_of = {route.launch_order: slot for route, slot in zip(plan.routes, slots)}
+    position_of = {row.row_id: position for position, row in enumerate(rows, start=1)}
+
+    def node(waypoint: Waypoint) -> int:
+        if waypoint.kind == BASE:
+            return BASE_NODE
+        position = position_of[waypoint.row_id]
+        return start_node(position) if waypoint.xy == rows[position - 1].start else end_node(position)
+
+    def leg_time(route: UavRoute, a: Waypoint, b: Waypoint) -> float:
+        return float(times[slot_of[route.launch_order], node(a), node(b)])
+
+    report = validate_plan(plan, rows, fleet, leg_time)
+    if not report.ok:
+        raise PlanningError(tr("Internal error: the plan failed its own check ({problems}). Please report "
+                               "this.").format(problems="; ".join(report.problems)))
