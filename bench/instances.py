@@ -24,10 +24,11 @@ REPO = Path(__file__).resolve().parents[1]
 runpy.run_path(str(REPO / "tests" / "conftest.py"))  # stages the package `uavcoverage`
 
 from uavcoverage.plugin.core.geometry.decomposition import decompose, minimum_width
+from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
-from uavcoverage.plugin.core.routing.paper_model import RoutingInstance, contiguous_tours
-from uavcoverage.plugin.core.geometry.rows import Row
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
+from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
 
 OUT = REPO / "bench" / "instances"
 SPEED = 15.0
@@ -87,7 +88,7 @@ def battery_s(rows: list[list[float]], base: tuple[float, float], uavs: int, ope
               kind: str) -> float:
     """Loose: 60 min. Medium and tight: start a little (×1.8, ×1.3) above an even share of the
     row flying (never below what the farthest single row needs, base → row → base, plus 10 %)
-    and raise it by 5 % steps until back-and-forth blocks of rows fit (milp.contiguous_tours):
+    and raise it by 5 % steps until back-and-forth blocks of rows fit (paper_model.contiguous_tours):
     tight then means "barely enough for the simple plan", and every instance is feasible."""
     if kind == "loose":
         return 60 * MINUTE

@@ -42,14 +42,21 @@ REPO = Path(__file__).resolve().parents[1]
 runpy.run_path(str(REPO / "tests" / "conftest.py"))  # stages the package `uavcoverage`
 
 from uavcoverage.plugin.core import planner as solve_module
-from uavcoverage.plugin.core.mission.fleet import Fleet
-from uavcoverage.plugin.core.routing.graph import EuclideanTransit, end_node, node_points, start_node, travel_times
-from uavcoverage.plugin.core.routing.paper_model import RoutingInstance, solve_paper_model
-from uavcoverage.plugin.core.mission.plan import BASE
 from uavcoverage.plugin.core.geometry.rows import Row
-from uavcoverage.plugin.core.routing.backends import silence_highs_banner
-from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
+from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.mission.plan import BASE
 from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.routing.backends import silence_highs_banner
+from uavcoverage.plugin.core.routing.graph import (
+    EuclideanTransit,
+    end_node,
+    node_points,
+    start_node,
+    travel_times,
+)
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
+from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
+from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
 
 INSTANCES = REPO / "bench" / "instances"
 FIVE_S = 5.0

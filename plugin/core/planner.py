@@ -15,7 +15,7 @@ Formulations (issue 6): "strong" (the default) solves every round with
 :func:`.strong_model.solve_strong_model`, which starts from the plan of :mod:`.heuristic`,
 adds the bound of :mod:`.bounds` and returns the heuristic plan, with its gap, whenever the
 MILP finds nothing better; "paper" solves eqs. 5–16 exactly as the paper writes them
-(:func:`.milp.solve_paper_model` without its valid inequalities). The progress bar moves as
+(:func:`.paper_model.solve_paper_model` without its valid inequalities). The progress bar moves as
 the best plan and the bound of a round close in on each other.
 
 The plan numbers launched UAVs 1 … m in launch order. When a balancing round leaves a UAV of
@@ -33,7 +33,13 @@ from math import ceil, hypot
 import numpy as np
 
 from .errors import InfeasibleMission, PlanningError, SolveCancelled
+from .geometry.rows import Point, Row
+from .i18n import tr
 from .mission.fleet import Fleet
+from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
+from .mission.validate import validate_plan
+from .progress import NullProgress, Progress
+from .routing.backends import make_solver
 from .routing.graph import (
     BASE_NODE,
     EuclideanTransit,
@@ -46,14 +52,9 @@ from .routing.graph import (
     start_node,
     travel_times,
 )
-from .routing.paper_model import RoutingInstance, RoutingResult, solve_paper_model
-from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
-from .progress import NullProgress, Progress
-from .geometry.rows import Point, Row
-from .routing.backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, make_solver
+from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
+from .routing.paper_model import solve_paper_model
 from .routing.strong_model import solve_strong_model
-from .i18n import tr
-from .mission.validate import validate_plan
 
 BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
 FORMULATIONS = ("strong", "paper")
@@ -251,7 +252,7 @@ class _Problem:
         full: list[tuple[int, ...]] = [()] * self.times.shape[0]
         for slot, tour in zip(slots, result.tours):
             full[slot] = tuple(nodes[i] for i in tour)
-        return RoutingResult(tuple(full), result.objective_s, result.lower_bound_s, result.status, result.gap)
+        return RoutingResult(tuple(full), result.objective_s, result.lower_bound_s, result.status)
 
     def _progress_hook(self, share: float):
         """Report a round's progress: its share of the bar filled as bound / best plan → 1."""

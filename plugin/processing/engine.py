@@ -9,8 +9,8 @@ Only ``str(error)`` of an import failure is kept, for the same reason.
 """
 
 try:
-    from ..core.geometry import area, crs, decomposition
     from ..core.export import from_plan as export_plan
+    from ..core.geometry import area, crs, decomposition
 
     GEOMETRY_ERROR = None
 except ImportError as error:

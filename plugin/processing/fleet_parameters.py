@@ -8,8 +8,8 @@ from qgis.core import (
 )
 
 from ..core.errors import PlanningError
-from ..core.mission.fleet import Fleet, Uav
 from ..core.i18n import tr
+from ..core.mission.fleet import Fleet, Uav
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_TABLE
 
 FLEET_COLUMNS = ("name", "speed_ms", "max_flight_min")

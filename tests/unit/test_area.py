@@ -3,8 +3,8 @@
 import pytest
 import shapely
 from shapely.geometry import LineString, Point, Polygon
-from uavcoverage.plugin.core.geometry.area import combine_areas, from_wkb
 from uavcoverage.plugin.core.errors import PlanningError
+from uavcoverage.plugin.core.geometry.area import combine_areas, from_wkb
 
 
 def test_overlapping_features_are_merged_into_one_area():

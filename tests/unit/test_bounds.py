@@ -10,9 +10,9 @@ from math import inf
 import numpy as np
 import pytest
 from test_heuristic import geometric, ragged, rectangle, row_times
-from uavcoverage.plugin.core.routing.bounds import count_bounds, mission_lower_bound
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
-from uavcoverage.plugin.core.routing.paper_model import RoutingInstance
+from uavcoverage.plugin.core.routing.bounds import count_bounds, mission_lower_bound
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
 
 MINUTE = 60.0
 

@@ -3,6 +3,7 @@
 import math
 
 import pytest
+from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.geometry.camera import (
     Camera,
     check_overlap,
@@ -11,7 +12,6 @@ from uavcoverage.plugin.core.geometry.camera import (
     ground_sample_distance_cm,
     trigger_spacing,
 )
-from uavcoverage.plugin.core.errors import PlanningError
 
 # §5: Canon Powershot ELPH130, sensor 6.17 mm wide, f = 5.0 mm; its 16 MP images are 4608 × 3456 px
 # on a sensor 4.55 mm high.

@@ -6,9 +6,9 @@ import pytest
 import shapely
 from shapely import affinity
 from shapely.geometry import Point, Polygon, box
+from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.geometry.crs import LocalFrame, local_frame_for, utm_crs_for
 from uavcoverage.plugin.core.geometry.decomposition import decompose
-from uavcoverage.plugin.core.errors import PlanningError
 
 UTM_23S = "EPSG:32723"   # Minas Gerais, Brazil: 48° W to 42° W, south
 # The paper's 900 m × 1600 m field (§5), turned 25° and placed near Belo Horizonte.

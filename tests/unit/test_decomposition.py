@@ -9,13 +9,13 @@ from hypothesis import strategies as st
 from shapely import affinity
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
 from shapely.ops import unary_union
+from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.geometry.camera import Camera, footprint_width
 from uavcoverage.plugin.core.geometry.decomposition import (
     decompose,
     minimum_width,
     uncovered_area,
 )
-from uavcoverage.plugin.core.errors import PlanningError
 
 # §5: H = 120 m, l = 6.17 mm, f = 5.0 mm, s = 30 %, a 900 m × 1600 m field.
 PAPER_L = footprint_width(Camera(6.17, 5.0), 120.0)

@@ -4,6 +4,7 @@ import itertools
 
 import numpy as np
 import pytest
+from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 from uavcoverage.plugin.core.routing.graph import (
     BASE_NODE,
@@ -17,7 +18,6 @@ from uavcoverage.plugin.core.routing.graph import (
     start_node,
     travel_times,
 )
-from uavcoverage.plugin.core.geometry.rows import Row
 
 ROWS = (Row(7, (0.0, 50.0), (300.0, 50.0), 1), Row(8, (0.0, 150.0), (300.0, 150.0), 2))
 

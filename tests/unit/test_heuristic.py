@@ -11,8 +11,9 @@ from itertools import combinations, pairwise, permutations, product
 import numpy as np
 import pytest
 from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
-from uavcoverage.plugin.core.routing import heuristic
+from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.routing import heuristic
 from uavcoverage.plugin.core.routing.graph import (
     EuclideanTransit,
     end_node,
@@ -22,15 +23,15 @@ from uavcoverage.plugin.core.routing.graph import (
     travel_times,
 )
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
-from uavcoverage.plugin.core.routing.paper_model import RoutingInstance, RoutingResult, contiguous_tours
-from uavcoverage.plugin.core.geometry.rows import Row
+from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
+from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
 
 MINUTE = 60.0
 
 
 def as_result(instance, tours) -> RoutingResult:
     mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-    return RoutingResult(tours, mission, None, "time limit", None)
+    return RoutingResult(tours, mission, None, "time limit")
 
 
 def rows_flown(tour) -> int:

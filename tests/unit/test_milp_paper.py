@@ -10,14 +10,8 @@ from math import ceil, hypot
 import numpy as np
 import pytest
 from row_shapes import triangle
+from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet
-from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
-from uavcoverage.plugin.core.routing.paper_model import (
-    RoutingInstance,
-    RoutingResult,
-    contiguous_tours,
-    solve_paper_model,
-)
 from uavcoverage.plugin.core.mission.plan import (
     BASE,
     ROW_END,
@@ -27,8 +21,10 @@ from uavcoverage.plugin.core.mission.plan import (
     UavRoute,
     Waypoint,
 )
-from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
+from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
+from uavcoverage.plugin.core.routing.paper_model import contiguous_tours, solve_paper_model
 
 MINUTE = 60.0
 
@@ -241,7 +237,7 @@ def test_the_start_solution_flies_blocks_of_rows_back_and_forth():
         legs = between_rows_legs(tour)
         assert all(a % 2 == b % 2 for a, b in legs)                       # eqs. 13–14 hold
         assert [(a + 1) // 2 for a in tour[1:-1:2]] == sorted((a + 1) // 2 for a in tour[1:-1:2])
-    start = RoutingResult(tours, 25 * MINUTE, None, "time limit", None)
+    start = RoutingResult(tours, 25 * MINUTE, None, "time limit")
     report = check_as_plan(start, EXAMPLE_ROWS, EXAMPLE_BASE, fleet, example_times(3))
     assert report.ok, report.problems
     assert report.mission_time_s == pytest.approx(25 * MINUTE)

@@ -16,15 +16,12 @@ from uavcoverage.plugin.core.errors import (
     PlanningError,
     SolveCancelled,
 )
-from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
-from uavcoverage.plugin.core.routing.paper_model import (
-    RoutingInstance,
-    RoutingResult,
-    solve_paper_model,
-)
 from uavcoverage.plugin.core.geometry.rows import Row
-from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
+from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
 
 MINUTE = 60.0
 
@@ -239,7 +236,7 @@ def test_rows_that_pack_only_out_of_order_still_get_a_plan():
 
 def test_no_plan_within_the_time_limit_says_raise_time_limit(monkeypatch):
     def nothing_found(*args, **kwargs):
-        return RoutingResult((), None, None, "no solution", None)
+        return RoutingResult((), None, None, "no solution")
 
     monkeypatch.setattr(solve_module, "solve_paper_model", nothing_found)
     with pytest.raises(PlanningError) as caught:

@@ -13,8 +13,8 @@ import numpy as np
 import pulp
 import pytest
 import uavcoverage
-from uavcoverage.plugin.core.routing import backends as solvers
 from uavcoverage.plugin.core.errors import PlanningError, SolveCancelled
+from uavcoverage.plugin.core.routing import backends as solvers
 
 SOLVER_NAMES = ["highs", "cbc"]
 

@@ -14,16 +14,17 @@ from test_bounds import SMALL, brute_force_optimum
 from test_heuristic import as_result, geometric, ragged, rectangle
 from test_milp_paper import check_as_plan
 from uavcoverage.plugin.core import planner as solve_module
-from uavcoverage.plugin.core.routing import strong_model
-from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
 from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.mission.fleet import Fleet
-from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
-from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
-from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
-from uavcoverage.plugin.core.routing.backends import NO_SOLUTION, SolveOutcome
-from uavcoverage.plugin.core.routing.strong_model import canonical_tours, solve_strong_model
 from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.routing import strong_model
+from uavcoverage.plugin.core.routing.backends import SolveOutcome
+from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
+from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
+from uavcoverage.plugin.core.routing.instance import NO_SOLUTION
+from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
+from uavcoverage.plugin.core.routing.strong_model import canonical_tours, solve_strong_model
 
 
 def never() -> bool:

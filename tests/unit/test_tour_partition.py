@@ -11,15 +11,15 @@ import pytest
 from test_bounds import SMALL, best_tour, brute_force_optimum
 from test_heuristic import as_result, geometric, ragged, rectangle
 from test_milp_paper import check_as_plan
-from uavcoverage.plugin.core.routing import set_partition as tour_partition
-from uavcoverage.plugin.core.routing import strong_model
 from uavcoverage.plugin.core.errors import SolveCancelled
 from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.routing import set_partition as tour_partition
+from uavcoverage.plugin.core.routing import strong_model
 from uavcoverage.plugin.core.routing.graph import path_time
-from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
-from uavcoverage.plugin.core.routing.paper_model import RoutingInstance
-from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
 from uavcoverage.plugin.core.routing.held_karp import TooManyTours, quickest_tour, tour_table
+from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
+from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
 
 
 def never() -> bool:

@@ -5,6 +5,7 @@ from itertools import pairwise
 from math import hypot
 
 import pytest
+from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 from uavcoverage.plugin.core.mission.plan import (
     BASE,
@@ -15,7 +16,6 @@ from uavcoverage.plugin.core.mission.plan import (
     UavRoute,
     Waypoint,
 )
-from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.validate import validate_plan
 
 ROWS = (Row(1, (0.0, 50.0), (400.0, 50.0), 1), Row(2, (0.0, 150.0), (400.0, 150.0), 2),

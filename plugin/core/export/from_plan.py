@@ -9,8 +9,8 @@ from collections.abc import Callable
 
 from shapely.geometry.base import BaseGeometry
 
-from .palette import uav_color
 from ..mission.plan import MissionPlan
+from .palette import uav_color
 from .records import ExportMission, ExportRoute, ExportWaypoint
 
 MINUTE = 60.0

@@ -13,9 +13,9 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import BinaryIO
 
-from .palette import kml_color
-from ..mission.plan import ROW_END, ROW_START
 from ..i18n import tr
+from ..mission.plan import ROW_END, ROW_START
+from .palette import kml_color
 from .records import (
     ExportMission,
     ExportRoute,

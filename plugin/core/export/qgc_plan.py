@@ -18,8 +18,8 @@ import os
 from dataclasses import dataclass
 
 from ..errors import PlanningError
-from ..mission.plan import ROW_START
 from ..i18n import tr
+from ..mission.plan import ROW_START
 from .records import ExportMission, ExportRoute, write_atomically
 
 NAV_WAYPOINT = 16

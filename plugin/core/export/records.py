@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import BinaryIO
 
 from ..errors import PlanningError
-from .palette import is_hex_color
-from ..mission.plan import BASE, ROW_END, ROW_START
 from ..i18n import tr
+from ..mission.plan import BASE, ROW_END, ROW_START
+from .palette import is_hex_color
 
 LonLat = tuple[float, float]
 

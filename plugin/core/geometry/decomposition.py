@@ -21,11 +21,11 @@ import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from ..errors import PlanningError
+from ..i18n import tr
 from .area import polygonal_part
 from .camera import check_overlap
-from ..errors import PlanningError
 from .rows import Decomposition, Row
-from ..i18n import tr
 
 AREA_MODES = ("exact", "hull")
 MIN_ROW_LENGTH = 1e-6

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .fleet import Uav
 from ..geometry.rows import Point
+from .fleet import Uav
 
 BASE = "base"
 ROW_START = "row_start"

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 from itertools import pairwise
 from math import ceil, hypot
 
-from .fleet import Fleet
-from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
 from ..geometry.rows import Point, Row
 from ..i18n import tr
+from .fleet import Fleet
+from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
 
 LegTime = Callable[[UavRoute, Waypoint, Waypoint], float]
 """Seconds the route's UAV needs from one waypoint to the next."""

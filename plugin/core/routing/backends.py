@@ -43,16 +43,12 @@ from pulp.apis import coin_api
 
 from ..errors import PlanningError, SolveCancelled
 from ..i18n import tr
+from .instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT
 
 try:
     import highspy
 except ImportError:  # keep no exception object: its traceback would pin the importing frame
     highspy = None
-
-OPTIMAL = "optimal"
-TIME_LIMIT = "time limit"
-INFEASIBLE = "infeasible"
-NO_SOLUTION = "no solution"
 
 ProgressHook = Callable[[float, float], None]
 """``on_progress(best objective so far, proven bound)`` while a MIP solve runs."""

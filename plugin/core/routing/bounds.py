@@ -41,7 +41,7 @@ from math import inf, isfinite
 import numpy as np
 
 from .graph import BASE_NODE, end_node, row_count, start_node
-from .paper_model import RoutingInstance
+from .instance import RoutingInstance
 
 
 def pass_nodes(rows: int) -> tuple[np.ndarray, np.ndarray]:

@@ -21,8 +21,8 @@ from typing import Protocol
 
 import numpy as np
 
-from ..mission.fleet import Fleet
 from ..geometry.rows import Point, Row
+from ..mission.fleet import Fleet
 
 BASE_NODE = 0
 

@@ -21,7 +21,7 @@ from itertools import combinations
 import numpy as np
 
 from .graph import BASE_NODE
-from .paper_model import RoutingInstance
+from .instance import RoutingInstance
 from .set_partition import solve_by_partition
 
 REGION_ROWS = 14

@@ -31,10 +31,10 @@ import numpy as np
 import pulp
 
 from ..errors import SolveCancelled
+from .backends import ProgressHook, make_solver, solve
 from .graph import row_count
-from .paper_model import RoutingInstance, RoutingResult
-from .backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
 from .held_karp import TooManyTours, TourTable, quickest_tour, tour_table
+from .instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
 
 MAX_TABLE_STATES = 8_000_000
 """Largest layer of the tour enumeration, in (set, pass) values (8 bytes each)."""
@@ -102,8 +102,8 @@ def _can_cover(columns: list[list[_Column]], rows: int) -> bool:
 def _no_better_plan(known: tuple[tuple[int, ...], ...] | None, ceiling: float | None) -> RoutingResult:
     """An infeasible master: the ``known`` plan is optimal, or with none, no plan exists."""
     if known is None:
-        return RoutingResult((), None, None, INFEASIBLE, None)
-    return RoutingResult(known, ceiling, ceiling, OPTIMAL, 0.0)
+        return RoutingResult((), None, None, INFEASIBLE)
+    return RoutingResult(known, ceiling, ceiling, OPTIMAL)
 
 
 def _lowest_row(mask: int) -> int:
@@ -184,10 +184,10 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     if outcome.status == INFEASIBLE:
         return _no_better_plan(known, ceiling)
     if outcome.status == NO_SOLUTION and known is None:
-        return RoutingResult((), None, None, NO_SOLUTION, None)
+        return RoutingResult((), None, None, NO_SOLUTION)
     if outcome.status == NO_SOLUTION:
         bound = None if outcome.bound is None else min(outcome.bound, ceiling)
-        return RoutingResult(known, ceiling, bound, TIME_LIMIT, None if bound is None else (ceiling - bound) / ceiling)
+        return RoutingResult(known, ceiling, bound, TIME_LIMIT)
     tours = master.tours(instance)
     mission = instance.mission_time(tours)
     if outcome.status == OPTIMAL:                         # proven within mip_gap (and HiGHS's own tolerances)
@@ -195,4 +195,4 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     else:
         bound = outcome.bound if outcome.bound is not None else 0.0
     bound = min(bound, mission)
-    return RoutingResult(tours, mission, bound, outcome.status, (mission - bound) / mission if mission > 0 else 0.0)
+    return RoutingResult(tours, mission, bound, outcome.status)

@@ -49,12 +49,22 @@ from math import isfinite
 import numpy as np
 import pulp
 
+from .backends import ProgressHook, make_solver, solve
 from .bounds import count_bounds, least_flights
 from .graph import BASE_NODE, end_node, path_time, row_count, start_node
 from .heuristic import heuristic_tours
-from .paper_model import DEFAULT_RHO, OBJECTIVES, RoutingInstance, RoutingResult, bound_on_mission_time
+from .instance import (
+    DEFAULT_RHO,
+    INFEASIBLE,
+    NO_SOLUTION,
+    OBJECTIVES,
+    OPTIMAL,
+    TIME_LIMIT,
+    RoutingInstance,
+    RoutingResult,
+)
+from .paper_model import bound_on_mission_time
 from .region_search import improve_regions
-from .backends import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, ProgressHook, make_solver, solve
 from .set_partition import solve_by_partition
 
 MAX_LEGS = 60_000
@@ -302,19 +312,18 @@ class _StrongModel:
 def _result(instance: RoutingInstance, tours, status: str, bound: float | None) -> RoutingResult:
     mission = instance.mission_time(tours)
     if bound is None or not isfinite(bound):
-        return RoutingResult(tours, mission, None, status, None)
-    bound = min(bound, mission)
-    gap = (mission - bound) / mission if mission > 0 else 0.0
-    if status == TIME_LIMIT and gap <= _TOLERANCE:
-        status = OPTIMAL
-    return RoutingResult(tours, mission, bound, status, gap)
+        return RoutingResult(tours, mission, None, status)
+    result = RoutingResult(tours, mission, min(bound, mission), status)
+    if status == TIME_LIMIT and result.gap <= _TOLERANCE:
+        return RoutingResult(tours, mission, result.lower_bound_s, OPTIMAL)
+    return result
 
 
 def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s: float, mip_gap: float,
                        is_canceled: Callable[[], bool], objective: str = "minmax", rho: float = DEFAULT_RHO,
                        initial_tours: tuple[tuple[int, ...], ...] | None = None,
                        on_progress: ProgressHook | None = None) -> RoutingResult:
-    """Solve ``instance`` with the strong model; same contract as :func:`.milp.solve_paper_model`.
+    """Solve ``instance`` with the strong model; same contract as :func:`.paper_model.solve_paper_model`.
 
     The heuristic plan (or ``initial_tours`` when faster) starts the solve; its value and the
     bound of :mod:`.bounds` reach ``on_progress`` first. When the MILP finds nothing better
@@ -329,7 +338,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     allowed = [bounds[instance.uav_count - 1]] if instance.uav_count is not None else bounds
     lower = min(allowed)
     if not isfinite(lower):
-        return RoutingResult((), None, None, INFEASIBLE, None)
+        return RoutingResult((), None, None, INFEASIBLE)
     candidates = [initial_tours] if initial_tours is not None and _feasible(instance, initial_tours) else []
     if objective == "minmax":
         quick = _quick_partition(instance, solver_name, min(QUICK_SHARE * time_limit_s, QUICK_MAX_S), mip_gap,
@@ -369,7 +378,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     remaining = time_limit_s - (time.monotonic() - started)
     if not milp or remaining <= 0.05:
         if start is None:
-            return RoutingResult((), None, None, NO_SOLUTION, None)
+            return RoutingResult((), None, None, NO_SOLUTION)
         return _result(instance, start, TIME_LIMIT, lower)
     solver.timeLimit = remaining
     ceiling = instance.mission_time(start) if start is not None and objective == "minmax" else None
@@ -381,8 +390,7 @@ def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s
     if tours is None:
         if start is not None:
             return _result(instance, start, TIME_LIMIT, lower)
-        return RoutingResult((), None, None, outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION,
-                             None)
+        return RoutingResult((), None, None, outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION)
     solved = bound_on_mission_time(outcome.bound, objective, rho, instance)
     bound = lower if solved is None else max(lower, solved)
     if start is not None and objective == "minmax" and instance.mission_time(start) < instance.mission_time(tours):

@@ -48,7 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..graph import BASE_NODE, end_node, row_count, start_node
-from ..paper_model import RoutingInstance
+from ..instance import RoutingInstance
 
 _INF = float("inf")
 _EPS = 1e-9
