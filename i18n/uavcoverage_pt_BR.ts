@@ -300,10 +300,6 @@
       <translation>O limite inferior de {lower:.3f} s é maior que o tempo de missão de {mission:.3f} s.</translation>
     </message>
     <message>
-      <source>The gap {gap:.6f} does not follow from the mission time and the lower bound.</source>
-      <translation>O gap {gap:.6f} não é coerente com o tempo de missão e o limite inferior.</translation>
-    </message>
-    <message>
       <source>{name} flies {times} routes; the fleet has it {count} time(s).</source>
       <translation>{name} voa {times} rotas, mas aparece {count} vez(es) na frota.</translation>
     </message>
@@ -348,14 +344,6 @@
       <translation>BALANCING desconhecido "{name}": escolha iterative, none, weighted_count ou weighted_mean.</translation>
     </message>
     <message>
-      <source>UAV_COUNT must be from 1 to MAX_UAVS ({uavs}).</source>
-      <translation>UAV_COUNT deve estar entre 1 e MAX_UAVS ({uavs}).</translation>
-    </message>
-    <message>
-      <source>UAV_COUNT asks for {count} UAVs but there are only {rows} rows, and each launched UAV flies at least one: lower UAV_COUNT.</source>
-      <translation>UAV_COUNT pede {count} VANTs, mas há apenas {rows} faixas, e cada VANT lançado percorre pelo menos uma: reduza UAV_COUNT.</translation>
-    </message>
-    <message>
       <source>The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is {fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, or cover a smaller area.</source>
       <translation>As faixas exigem pelo menos {need} min de voo no total, mas as baterias dos {fleet} VANTs permitem {capacity} min somadas: seriam necessários pelo menos {uavs} VANTs, e MAX_UAVS é {fleet}. Aumente MAX_UAVS ou MAX_FLIGHT_TIME, ou cubra uma área menor.</translation>
     </message>
@@ -370,10 +358,6 @@
     <message>
       <source>Best plan {best:.2f} min, proven bound {bound:.2f} min</source>
       <translation>Melhor plano: {best:.2f} min; limite comprovado: {bound:.2f} min</translation>
-    </message>
-    <message>
-      <source>No plan with exactly {count} UAVs flies every row within the batteries: change UAV_COUNT (or leave it empty to let the planner choose), or raise MAX_FLIGHT_TIME.</source>
-      <translation>Nenhum plano com exatamente {count} VANTs percorre todas as faixas dentro da autonomia das baterias: altere UAV_COUNT (ou deixe-o vazio para que o planejador escolha) ou aumente MAX_FLIGHT_TIME.</translation>
     </message>
     <message>
       <source>No plan flies every row within the batteries ({battery} min of flight at most): raise MAX_FLIGHT_TIME or MAX_UAVS, or choose a BASE closer to the area.</source>
@@ -670,10 +654,6 @@
     <message>
       <source>SOLVER: {solver} is not available here; choose CBC, or install highspy for HiGHS.</source>
       <translation>SOLVER: {solver} não está disponível aqui; escolha CBC ou instale o highspy para usar o HiGHS.</translation>
-    </message>
-    <message>
-      <source>The plan failed its independent check: {problems}</source>
-      <translation>O plano não passou na verificação independente: {problems}</translation>
     </message>
     <message>
       <source>Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above the best possible mission time.</source>

@@ -32,6 +32,7 @@ from math import ceil, hypot
 
 import numpy as np
 
+from .choices import BALANCING, FORMULATIONS
 from .errors import InfeasibleMission, PlanningError, SolveCancelled
 from .geometry.rows import Point, Row
 from .i18n import tr
@@ -54,10 +55,9 @@ from .routing.graph import (
 )
 from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
 from .routing.paper_model import solve_paper_model
+from .units import minutes
 from .routing.strong_model import solve_strong_model
 
-BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
-FORMULATIONS = ("strong", "paper")
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
               "weighted_count": "minmax+count", "weighted_mean": "minmax+mean"}
 _FIRST_ROUND_SHARE = 0.7
@@ -154,18 +154,14 @@ def _check_request(rows: tuple[Row, ...], fleet: Fleet, options: SolveOptions) -
     if options.balancing not in BALANCING:
         raise PlanningError(tr('Unknown BALANCING "{name}": choose iterative, none, weighted_count or '
                                'weighted_mean.').format(name=options.balancing), "BALANCING")
-    count = options.uav_count
-    if count is not None and not 1 <= count <= fleet.size:
-        raise PlanningError(tr("UAV_COUNT must be from 1 to MAX_UAVS ({uavs}).").format(uavs=fleet.size),
-                            "UAV_COUNT")
-    if count is not None and count > len(rows):
-        raise PlanningError(tr("UAV_COUNT asks for {count} UAVs but there are only {rows} rows, and each "
-                               "launched UAV flies at least one: lower UAV_COUNT.").format(
-                                   count=count, rows=len(rows)), "UAV_COUNT")
+    count = options.uav_count  # a Python-only option (no algorithm offers it): a caller's error, not a user's
+    if count is not None and not 1 <= count <= min(fleet.size, len(rows)):
+        raise ValueError(f"uav_count must be from 1 to {min(fleet.size, len(rows))} (the UAVs, and the rows: "
+                         f"each launched UAV flies one at least); got {count}")
 
 
 def _minutes(seconds: float) -> str:
-    return f"{seconds / 60:.1f}"
+    return f"{minutes(seconds):.1f}"
 
 
 def _explain_infeasible(rows: tuple[Row, ...], fleet: Fleet, times: np.ndarray) -> None:
@@ -265,17 +261,15 @@ class _Problem:
             closed = min(max(bound / best, 0.0), 1.0)
             self.progress.report(start + span * closed,
                                  tr("Best plan {best:.2f} min, proven bound {bound:.2f} min").format(
-                                     best=best / 60.0, bound=max(bound, 0.0) / 60.0))
+                                     best=minutes(best), bound=minutes(max(bound, 0.0))))
         return hear
 
     def raise_if_unsolved(self, result: RoutingResult) -> None:
         """Explain a first round that found no plan: a proven infeasibility or the time limit."""
         uav_count = self.options.uav_count
         if result.status == INFEASIBLE and uav_count is not None:
-            raise InfeasibleMission(
-                tr("No plan with exactly {count} UAVs flies every row within the batteries: change UAV_COUNT "
-                   "(or leave it empty to let the planner choose), or raise MAX_FLIGHT_TIME.").format(
-                    count=uav_count), "UAV_COUNT")
+            raise InfeasibleMission(f"No plan with exactly {uav_count} UAVs (SolveOptions.uav_count) flies every "
+                                    "row within the batteries.")
         if result.status == INFEASIBLE:
             raise InfeasibleMission(
                 tr("No plan flies every row within the batteries ({battery} min of flight at most): raise "
@@ -389,11 +383,7 @@ def _build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndar
             setup_delay_s=delay, flight_time_s=path_time(times[slot], tour), length_m=length,
             rows=tuple(visits), waypoints=tuple(waypoints)))
     mission = max(route.land_s for route in routes)
-    if lower_bound_s is None:
-        return MissionPlan(base, tuple(routes), status, None, None)
-    lower = min(lower_bound_s, mission)
-    gap = (mission - lower) / mission if mission > 0 else 0.0
-    return MissionPlan(base, tuple(routes), status, gap, lower)
+    return MissionPlan(base, tuple(routes), status, None if lower_bound_s is None else min(lower_bound_s, mission))
 
 
 def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], fleet: Fleet,

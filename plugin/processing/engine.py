@@ -21,7 +21,6 @@ try:
     import pulp
 
     from ..core import planner
-    from ..core.mission import validate
     from ..core.routing import backends
 
     backends.silence_highs_banner()
@@ -29,5 +28,5 @@ try:
         pulp.set_v4_migration_warnings(False)
     SOLVER_ERROR = None
 except ImportError as error:
-    pulp = planner = backends = validate = None
+    pulp = planner = backends = None
     SOLVER_ERROR = str(error)

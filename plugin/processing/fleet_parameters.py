@@ -9,13 +9,11 @@ from qgis.core import (
 
 from ..core.errors import PlanningError
 from ..core.i18n import tr
+from ..core.units import seconds
 from ..core.mission.fleet import Fleet, Uav
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_TABLE
 
 FLEET_COLUMNS = ("name", "speed_ms", "max_flight_min")
-BALANCING = ("iterative", "none", "weighted_count", "weighted_mean")
-SOLVERS = ("highs", "cbc")
-FORMULATIONS = ("strong", "paper")
 
 
 def add_fleet_parameters(alg) -> None:
@@ -68,9 +66,6 @@ def add_fleet_parameters(alg) -> None:
             advanced=True)
 
 
-def _minutes(value) -> float:
-    return float(value) * 60.0
-
 
 def read_fleet_table(source) -> tuple[Uav, ...]:
     names = [field.name() for field in source.fields()]
@@ -80,10 +75,10 @@ def read_fleet_table(source) -> tuple[Uav, ...]:
                                "max_flight_min.").format(columns=", ".join(absent)), "FLEET")
     uavs = []
     for number, feature in enumerate(source.getFeatures(), start=1):
-        name, speed, minutes = (feature[column] for column in FLEET_COLUMNS)
+        name, speed, battery_min = (feature[column] for column in FLEET_COLUMNS)
         try:
             uavs.append(Uav(str(name) if name not in (None, "") else f"UAV {number}", float(speed),
-                            _minutes(minutes)))
+                            seconds(battery_min)))
         except (TypeError, ValueError):
             raise PlanningError(tr("FLEET row {row}: speed_ms and max_flight_min must be numbers.").format(
                 row=number), "FLEET") from None
@@ -95,11 +90,11 @@ def read_fleet_table(source) -> tuple[Uav, ...]:
 
 def read_fleet(alg, parameters, context) -> Fleet:
     operators = alg.parameterAsInt(parameters, "OPERATORS", context)
-    setup_s = _minutes(alg.parameterAsDouble(parameters, "SETUP_TIME", context))
+    setup_s = seconds(alg.parameterAsDouble(parameters, "SETUP_TIME", context))
     table = alg.parameterAsSource(parameters, "FLEET", context) if parameters.get("FLEET") else None
     if table is not None:
         return Fleet(read_fleet_table(table), operators, setup_s)
     return Fleet.uniform(alg.parameterAsInt(parameters, "MAX_UAVS", context),
                          alg.parameterAsDouble(parameters, "SPEED", context),
-                         _minutes(alg.parameterAsDouble(parameters, "MAX_FLIGHT_TIME", context)),
+                         seconds(alg.parameterAsDouble(parameters, "MAX_FLIGHT_TIME", context)),
                          operators, setup_s)

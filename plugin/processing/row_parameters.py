@@ -14,6 +14,7 @@ from qgis.core import (
     QgsProcessingParameterNumber,
 )
 
+from ..core.choices import AREA_MODES
 from ..core.geometry.camera import Camera, check_overlap, footprint_width, trigger_spacing
 from ..core.i18n import tr
 from . import engine
@@ -116,7 +117,7 @@ def read_row_settings(alg, parameters, context) -> RowSettings:
         front_overlap=check_overlap(alg.parameterAsDouble(parameters, "FRONT_OVERLAP", context) / 100.0,
                                     "FRONT_OVERLAP"),
         row_heading_deg=heading,
-        area_mode=engine.decomposition.AREA_MODES[alg.parameterAsEnum(parameters, "AREA_MODE", context)],
+        area_mode=AREA_MODES[alg.parameterAsEnum(parameters, "AREA_MODE", context)],
         max_rows=alg.parameterAsInt(parameters, "MAX_ROWS", context),
     )
 
@@ -125,6 +126,8 @@ def read_row_settings(alg, parameters, context) -> RowSettings:
 class AreaRows:
     """The rows of the input area, in the local metric frame, with the frame to go back."""
 
+    source_name: str
+    """The input layer's name (the KML document is named after it)."""
     source_crs: object
     frame: object
     area_local: object
@@ -148,4 +151,5 @@ def compute_rows(alg, parameters, context, feedback) -> tuple[RowSettings, AreaR
     for note in notes:
         feedback.pushWarning(note)
     spacing = trigger_spacing(settings.camera, settings.altitude_m, settings.front_overlap)
-    return settings, AreaRows(source.sourceCrs(), frame, area_local, decomposition, notes, spacing)
+    return settings, AreaRows(source.sourceName(), source.sourceCrs(), frame, area_local, decomposition, notes,
+                              spacing)

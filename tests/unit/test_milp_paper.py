@@ -67,7 +67,7 @@ def check_as_plan(result, rows, base, fleet, times):
         routes.append(UavRoute(k + 1, fleet.uavs[k], k % fleet.operators + 1,
                                fleet.setup_time_s * (ceil((k + 1) / fleet.operators) - 1), delay,
                                clock - delay, length, tuple(visits), tuple(waypoints)))
-    plan = MissionPlan(base, tuple(routes), result.status, result.gap, result.lower_bound_s)
+    plan = MissionPlan(base, tuple(routes), result.status, result.lower_bound_s)
     node_of = {tuple(p): i for i, p in enumerate(points)}
 
     def leg_time(route, a, b):

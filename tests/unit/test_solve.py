@@ -246,11 +246,16 @@ def test_no_plan_within_the_time_limit_says_raise_time_limit(monkeypatch):
     assert "7 s" in str(caught.value) and "raise TIME_LIMIT" in str(caught.value)
 
 
+@pytest.mark.parametrize(("rows", "count"), [(EXAMPLE_ROWS, 4), (EXAMPLE_ROWS[:2], 3), (EXAMPLE_ROWS, 0)])
+def test_a_uav_count_beyond_the_uavs_or_the_rows_is_a_callers_error(rows, count):
+    """uav_count is a Python-only option (no algorithm offers it): a plain ValueError, no parameter named."""
+    with pytest.raises(ValueError, match=f"uav_count must be from 1 to {min(len(rows), EXAMPLE_FLEET.size)}"):
+        plan_mission(rows, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(uav_count=count))
+
+
 @pytest.mark.parametrize(("rows", "options", "parameter"), [
     ((), SolveOptions(), "INPUT"),
     (EXAMPLE_ROWS, SolveOptions(balancing="greedy"), "BALANCING"),
-    (EXAMPLE_ROWS, SolveOptions(uav_count=4), "UAV_COUNT"),
-    (EXAMPLE_ROWS[:2], SolveOptions(uav_count=3), "UAV_COUNT"),
     (EXAMPLE_ROWS, SolveOptions(solver="gurobi"), "SOLVER"),
     (EXAMPLE_ROWS, SolveOptions(time_limit_s=0.0), "TIME_LIMIT"),
     (EXAMPLE_ROWS, SolveOptions(mip_gap=1.0), "MIP_GAP"),

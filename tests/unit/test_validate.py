@@ -44,7 +44,7 @@ def good_plan() -> MissionPlan:
     routes = (route(1, FLEET.uavs[0], [(ROWS[0], False), (ROWS[1], True)]),
               route(2, FLEET.uavs[1], [(ROWS[2], False)]))
     mission = max(r.land_s for r in routes)
-    return MissionPlan(BASE_XY, routes, "optimal", 0.01, mission * 0.99)
+    return MissionPlan(BASE_XY, routes, "optimal", mission * 0.99)
 
 
 def problems(plan, fleet=FLEET, leg_time=None) -> str:
@@ -148,9 +148,14 @@ def test_a_route_must_leave_from_the_base():
 
 def test_a_lower_bound_above_the_mission_time_is_reported():
     plan = good_plan()
-    too_high = replace(plan, lower_bound_s=plan.mission_time_s * 1.1, gap=0.0)
+    too_high = replace(plan, lower_bound_s=plan.mission_time_s * 1.1)
     assert "above the mission time" in problems(too_high)
-    assert "does not follow" in problems(replace(plan, gap=0.5))
+
+
+def test_the_gap_follows_from_the_mission_time_and_the_bound():
+    plan = good_plan()
+    assert plan.gap == pytest.approx((plan.mission_time_s - plan.lower_bound_s) / plan.mission_time_s)
+    assert replace(plan, lower_bound_s=None).gap is None
 
 
 def test_given_leg_times_replace_the_geometry():
@@ -163,7 +168,7 @@ def test_given_leg_times_replace_the_geometry():
 
     timed = tuple(every_leg_ten_seconds(r) for r in plan.routes)
     mission = max(r.land_s for r in timed)
-    plan = MissionPlan(BASE_XY, timed, "optimal", None, None)
+    plan = MissionPlan(BASE_XY, timed, "optimal", None)
     report = validate_plan(plan, ROWS, FLEET, lambda route, a, b: 10.0)
     assert report.ok, report.problems
     assert report.flight_times_s == (50.0, 30.0) and report.mission_time_s == mission

@@ -23,11 +23,11 @@ from shapely.geometry.base import BaseGeometry
 
 from ..errors import PlanningError
 from ..i18n import tr
+from ..choices import AREA_MODES
 from .area import polygonal_part
 from .camera import check_overlap
 from .rows import Decomposition, Row
 
-AREA_MODES = ("exact", "hull")
 MIN_ROW_LENGTH = 1e-6
 """Metres; shorter pieces (a line grazing a vertex) are not rows."""
 _INTEGER_TOLERANCE = 1e-9

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..geometry.rows import Point
+from ..units import relative_gap
 from .fleet import Uav
 
 BASE = "base"
@@ -72,10 +73,13 @@ class MissionPlan:
     """Launched UAVs only, in launch order."""
     status: str
     """``"optimal"``, ``"time limit"`` (best plan found, not proven) or ``"feasible"``."""
-    gap: float | None
-    """Relative gap between the plan and the proven lower bound (0 when optimal)."""
     lower_bound_s: float | None
     """A proven lower bound on the mission time, seconds, when the solver gives one."""
+
+    @property
+    def gap(self) -> float | None:
+        """Relative gap between the plan and the proven lower bound (0 when optimal), None without a bound."""
+        return relative_gap(self.mission_time_s, self.lower_bound_s)
 
     @property
     def mission_time_s(self) -> float:

@@ -165,15 +165,10 @@ class _Check:
         if not _close(self.plan.mission_time_s, mission):
             self.say(tr("The mission time is {reported:.3f} s, recomputed {expected:.3f} s.").format(
                 reported=self.plan.mission_time_s, expected=mission))
-        lower, gap = self.plan.lower_bound_s, self.plan.gap
+        lower = self.plan.lower_bound_s
         if lower is not None and lower > mission * (1 + RELATIVE_TOLERANCE):
             self.say(tr("The lower bound {lower:.3f} s is above the mission time {mission:.3f} s.").format(
                 lower=lower, mission=mission))
-        if lower is None or gap is None or mission <= 0:
-            return
-        if not _close(gap, (mission - lower) / mission):
-            self.say(tr("The gap {gap:.6f} does not follow from the mission time and the lower bound.")
-                     .format(gap=gap))
 
 
 def validate_plan(plan: MissionPlan, rows: Sequence[Row], fleet: Fleet,

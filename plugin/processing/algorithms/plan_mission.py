@@ -34,16 +34,11 @@ from ..compat import (
     WKB_POINT_Z,
 )
 from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
-from ..fleet_parameters import BALANCING, FORMULATIONS, add_fleet_parameters, read_fleet
-from ..fleet_parameters import SOLVERS as SOLVER_NAMES
+from ...core.choices import BALANCING, FORMULATIONS, MILP_SOLVERS
+from ...core.units import minutes
+from ..fleet_parameters import add_fleet_parameters, read_fleet
 from ..qgis_io import to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
-
-MINUTE = 60.0
-
-
-def _minutes(seconds: float) -> float:
-    return seconds / MINUTE
 
 
 class PlanMissionAlgorithm(UavAlgorithm):
@@ -88,7 +83,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         self.addOutput(QgsProcessingOutputNumber("LOWER_BOUND", tr("Proven lower bound on the mission time (min)")))
 
     def solve_options(self, parameters, context):
-        solver = SOLVER_NAMES[self.parameterAsEnum(parameters, "SOLVER", context)]
+        solver = MILP_SOLVERS[self.parameterAsEnum(parameters, "SOLVER", context)]
         if solver not in engine.backends.available_solvers():
             raise QgsProcessingException(tr("SOLVER: {solver} is not available here; choose CBC, or install "
                                             "highspy for HiGHS.").format(solver=solver))
@@ -112,26 +107,21 @@ class PlanMissionAlgorithm(UavAlgorithm):
         feedback.pushInfo(tr("{rows} rows; solving the routing problem for up to {uavs} UAVs…").format(
             rows=len(rows), uavs=fleet.size))
         plan = engine.planner.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0))
-        report = engine.validate.validate_plan(plan, rows, fleet)
-        if not report.ok:
-            raise QgsProcessingException(tr("The plan failed its independent check: {problems}").format(
-                problems="; ".join(report.problems)))
         outputs = self.write_outputs(parameters, context, area_rows, settings.altitude_m, plan)
         outputs.update(self.write_schedule(parameters, context, plan))
         kml_path = self.parameterAsFileOutput(parameters, "OUTPUT_KML", context)
         if kml_path:
-            source = self.parameterAsSource(parameters, "INPUT", context)
             write_kml(engine.export_plan.mission_from_plan(
-                plan, frame.point_to_wgs84, settings.altitude_m, source.sourceName(),
+                plan, frame.point_to_wgs84, settings.altitude_m, area_rows.source_name,
                 area_rows.area_local, area_rows.photo_spacing), kml_path)
             outputs["OUTPUT_KML"] = kml_path
         self.report_plan(feedback, plan)
         outputs.update({
-            "MISSION_TIME": _minutes(plan.mission_time_s),
+            "MISSION_TIME": minutes(plan.mission_time_s),
             "UAVS_USED": plan.uavs_used,
             "SOLVER_STATUS": plan.status,
             "GAP": None if plan.gap is None else 100.0 * plan.gap,
-            "LOWER_BOUND": None if plan.lower_bound_s is None else _minutes(plan.lower_bound_s),
+            "LOWER_BOUND": None if plan.lower_bound_s is None else minutes(plan.lower_bound_s),
         })
         return outputs
 
@@ -149,15 +139,15 @@ class PlanMissionAlgorithm(UavAlgorithm):
         for route in plan.routes:
             feature = QgsFeature(route_fields)
             feature.setGeometry(to_qgis_line(frame, [wp.xy for wp in route.waypoints], altitude))
-            feature.setAttributes([route.launch_order, route.uav.name, _minutes(route.setup_delay_s),
-                                   _minutes(route.launch_s), _minutes(route.flight_time_s), _minutes(route.land_s),
+            feature.setAttributes([route.launch_order, route.uav.name, minutes(route.setup_delay_s),
+                                   minutes(route.launch_s), minutes(route.flight_time_s), minutes(route.land_s),
                                    route.length_m, len(route.rows), 100 * route.battery_fraction,
                                    area_rows.photo_spacing])
             routes.addFeature(feature, FAST_INSERT)
             for seq, wp in enumerate(route.waypoints, start=1):
                 point = QgsFeature(waypoint_fields)
                 point.setGeometry(to_qgis_point(frame, wp.xy, altitude))
-                point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, altitude, _minutes(wp.eta_s)])
+                point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, altitude, minutes(wp.eta_s)])
                 waypoints.addFeature(point, FAST_INSERT)
             for order, visit in enumerate(route.rows, start=1):
                 visits[visit.row_id] = (route.launch_order, order, "reversed" if visit.reversed else "forward")
@@ -175,8 +165,8 @@ class PlanMissionAlgorithm(UavAlgorithm):
             return {}
         for route in plan.routes:
             feature = QgsFeature(fields)
-            feature.setAttributes([route.launch_order, route.uav.name, route.operator, _minutes(route.setup_start_s),
-                                   _minutes(route.launch_s), _minutes(route.land_s), _minutes(route.flight_time_s),
+            feature.setAttributes([route.launch_order, route.uav.name, route.operator, minutes(route.setup_start_s),
+                                   minutes(route.launch_s), minutes(route.land_s), minutes(route.flight_time_s),
                                    100 * route.battery_fraction, len(route.rows)])
             sink.addFeature(feature, FAST_INSERT)
         return {"OUTPUT_SCHEDULE": dest_id}
@@ -184,14 +174,14 @@ class PlanMissionAlgorithm(UavAlgorithm):
     @staticmethod
     def report_plan(feedback, plan) -> None:
         feedback.pushInfo(tr("Mission time {minutes:.2f} min with {count} UAV(s); solver status: {status}.").format(
-            minutes=plan.mission_time_s / MINUTE, count=plan.uavs_used, status=plan.status))
+            minutes=minutes(plan.mission_time_s), count=plan.uavs_used, status=plan.status))
         if plan.lower_bound_s is not None and plan.gap is not None:
             feedback.pushInfo(tr("Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above "
                                  "the best possible mission time.").format(
-                bound=plan.lower_bound_s / MINUTE, gap=100.0 * plan.gap))
+                bound=minutes(plan.lower_bound_s), gap=100.0 * plan.gap))
         for route in plan.routes:
             feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, "
                                  "lands {land:.1f} min, battery {battery:.0f} %.").format(
-                k=route.launch_order, name=route.uav.name, rows=len(route.rows), launch=route.launch_s / MINUTE,
-                flight=route.flight_time_s / MINUTE, land=route.land_s / MINUTE,
+                k=route.launch_order, name=route.uav.name, rows=len(route.rows), launch=minutes(route.launch_s),
+                flight=minutes(route.flight_time_s), land=minutes(route.land_s),
                 battery=100 * route.battery_fraction))
