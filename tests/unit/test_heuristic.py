@@ -1,4 +1,4 @@
-"""The constructive plan + local search (plugin/core/heuristic.py): valid plans, the paper's numbers.
+"""The constructive plan + local search (plugin/core/routing/heuristic/): valid plans, the paper's numbers.
 
 Every plan is turned into a MissionPlan by the hand-built helper of test_milp_paper and checked by
 the independent validator; expected mission times come from the paper or are worked out here.
@@ -13,7 +13,6 @@ import pytest
 from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
 from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
-from uavcoverage.plugin.core.routing import heuristic
 from uavcoverage.plugin.core.routing.graph import (
     EuclideanTransit,
     end_node,
@@ -23,6 +22,9 @@ from uavcoverage.plugin.core.routing.graph import (
     travel_times,
 )
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
+from uavcoverage.plugin.core.routing.heuristic.construction import _start
+from uavcoverage.plugin.core.routing.heuristic.local_search import _LocalSearch
+from uavcoverage.plugin.core.routing.heuristic.times import _Routes, _Times
 from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
 from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
 
@@ -46,7 +48,8 @@ def geometric(rows, base, fleet, avoid_diagonals=True, uav_count=None):
 
 
 def rectangle(count, length=1600.0, spacing=100.0):
-    return tuple(Row(i + 1, (0.0, spacing * (i + 0.5)), (length, spacing * (i + 0.5)), i + 1) for i in range(count))
+    return tuple(Row(i + 1, (0.0, spacing * (i + 0.5)), (length, spacing * (i + 0.5)), i + 1)
+                 for i in range(count))
 
 
 def ragged(count, seed):
@@ -80,10 +83,12 @@ def test_the_setup_time_example_of_the_paper():
 
 CASES = {
     "field, 2 UAVs, 1 operator": (rectangle(9), (-200.0, 450.0), Fleet.uniform(2, 15.0, 1800.0, 1, 480.0)),
-    "20 rows, 4 UAVs, 2 operators": (rectangle(20, 1200.0), (-150.0, 0.0), Fleet.uniform(4, 15.0, 1800.0, 2, 120.0)),
+    "20 rows, 4 UAVs, 2 operators": (rectangle(20, 1200.0), (-150.0, 0.0),
+                                     Fleet.uniform(4, 15.0, 1800.0, 2, 120.0)),
     "ragged, base inside": (ragged(14, 3), (700.0, 500.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0)),
     "mixed fleet": (ragged(10, 5), (-100.0, -100.0),
-                    Fleet((Uav("fast", 20.0, 900.0), Uav("slow", 10.0, 1500.0), Uav("fast", 20.0, 900.0)), 1, 90.0)),
+                    Fleet((Uav("fast", 20.0, 900.0), Uav("slow", 10.0, 1500.0), Uav("fast", 20.0, 900.0)),
+                          1, 90.0)),
     "tight batteries": (rectangle(12, 1500.0), (-100.0, 600.0), Fleet.uniform(6, 15.0, 330.0, 3, 30.0)),
 }
 
@@ -177,10 +182,10 @@ def best_contiguous_split(instance, any_batch_order, order=None):
             edges = (0, *cuts, rows)
             blocks = [order[a:b] for a, b in pairwise(edges)]
             for slots in (permutations(range(m)) if any_batch_order else [range(m)]):
-                lands = [instance.setup_delays[k] + ordered_block_flight(times[k], block, instance.avoid_diagonals)
-                         for k, block in zip(slots, blocks)]
-                if all(ordered_block_flight(times[k], block, instance.avoid_diagonals) <= instance.batteries[k]
-                       for k, block in zip(slots, blocks)):
+                flights = [ordered_block_flight(times[k], block, instance.avoid_diagonals)
+                           for k, block in zip(slots, blocks)]
+                lands = [instance.setup_delays[k] + flight for k, flight in zip(slots, flights)]
+                if all(flight <= instance.batteries[k] for k, flight in zip(slots, flights)):
                     best = min(best, max(lands))
     return best
 
@@ -249,9 +254,9 @@ def descended_search(battery_s):
     rows, base = ragged(30, 7), (700.0, 500.0)
     fleet = Fleet.uniform(6, 12.0, battery_s, 2, 120.0)
     times, instance = geometric(rows, base, fleet)
-    routes = heuristic._Routes(instance, heuristic._Times(instance))
-    search = heuristic._Search(routes, instance.slot_count, None, time.monotonic() + 60.0, lambda: False)
-    search.load(heuristic._start(routes, instance.slot_count, None, 1.0, lambda: False, random.Random(0)))
+    routes = _Routes(instance, _Times(instance))
+    search = _LocalSearch(routes, instance.slot_count, None, time.monotonic() + 60.0, lambda: False)
+    search.load(_start(routes, instance.slot_count, None, 1.0, lambda: False, random.Random(0)))
     search._descend_once()
     return times, instance, routes, search
 
