@@ -6,7 +6,7 @@ instances.py) it solves the routing problem of eqs. 5–16 (mission time V, eqs.
 gap 0) three ways, one after the other, ours and the paper formulation with the same time limit
 (OR-Tools with the same one up to 20 s, the "5–20 s" of the target; --ortools-limit):
 
-- **ours**: :func:`solve_strong_model` (heuristic start, bounds, exact set partitioning over the
+- **ours**: :func:`solve_by_pipeline` (heuristic start, bounds, exact set partitioning over the
   tours that could beat the heuristic plan where they can be listed, else the strong model), the solver
   behind ``FORMULATION=strong``, the plugin's default;
 - **paper**: :func:`solve_paper_model` with ``valid_inequalities=False``, eqs. 5–16 as the paper
@@ -56,7 +56,7 @@ from uavcoverage.plugin.core.routing.graph import (
 )
 from uavcoverage.plugin.core.routing.instance import RoutingInstance
 from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
-from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
+from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
 
 INSTANCES = REPO / "bench" / "instances"
 FIVE_S = 5.0
@@ -72,7 +72,8 @@ def load(path: Path):
     data = json.loads(path.read_text(encoding="utf-8"))
     rows = tuple(Row(int(r[0]), (r[1], r[2]), (r[3], r[4]), int(r[5])) for r in data["rows"])
     base = tuple(data["base"])
-    fleet = Fleet.uniform(data["uavs"], data["speed_ms"], data["battery_s"], data["operators"], data["setup_s"])
+    fleet = Fleet.uniform(data["uavs"], data["speed_ms"], data["battery_s"], data["operators"],
+                          data["setup_s"])
     if "given_times" in data:
         given = data["given_times"]
         size = 2 * len(rows) + 1
@@ -143,34 +144,68 @@ def run_milp(solver, instance, limit: float) -> dict:
 
 
 def ours(instance, limit):
-    return run_milp(lambda inst, hook: solve_strong_model(inst, "highs", limit, 0.0, never, on_progress=hook),
+    return run_milp(lambda inst, hook: solve_by_pipeline(inst, PipelineSettings("highs", 0.0, never,
+                                                                                on_progress=hook), limit),
                     instance, limit)
 
 
 def paper(instance, limit):
-    return run_milp(lambda inst, hook: solve_paper_model(inst, "highs", limit, 0.0, never, valid_inequalities=False,
-                                                         on_progress=hook), instance, limit)
+    return run_milp(lambda inst, hook: solve_paper_model(inst, "highs", limit, 0.0, never,
+                                                         valid_inequalities=False, on_progress=hook),
+                    instance, limit)
+
+
+def _ortools_matrices(instance, entry, exit_) -> list[list[list[int]]]:
+    """Per slot, the cost in ms of each OR-Tools arc (node 0 the base): the leg to the next visit plus
+    that visit's row, the setup delay on the legs out of the base."""
+    times = np.asarray(instance.times, dtype=float)
+    visits = len(entry)
+    matrices = []
+    for k in range(instance.slot_count):
+        own = times[k]
+        cost = np.zeros((visits + 1, visits + 1))
+        for b in range(visits):
+            cost[0, b + 1] = instance.setup_delays[k] + own[0, entry[b]] + own[entry[b], exit_[b]]
+            cost[b + 1, 0] = own[exit_[b], 0]
+            for a in range(visits):
+                cost[a + 1, b + 1] = own[exit_[a], entry[b]] + own[entry[b], exit_[b]]
+        matrices.append(np.rint(cost * 1000).astype(np.int64).tolist())
+    return matrices
+
+
+def _ortools_forbid_diagonals(routing, manager, visits: int) -> None:
+    """Eqs. 13–14: after a row flown forward, the next one is flown reversed (visits of equal parity
+    are the same direction)."""
+    for a in range(visits):
+        for b in range(visits):
+            if a // 2 != b // 2 and a % 2 == b % 2:
+                routing.NextVar(manager.NodeToIndex(a + 1)).RemoveValue(manager.NodeToIndex(b + 1))
+
+
+def _ortools_tours(routing, manager, solution, entry, exit_, slots: int) -> list[tuple[int, ...]]:
+    """The launched vehicles' tours in our nodes (base 0 at both ends)."""
+    tours = []
+    for k in range(slots):
+        index, nodes = routing.Start(k), [0]
+        index = solution.Value(routing.NextVar(index))
+        while not routing.IsEnd(index):
+            b = manager.IndexToNode(index) - 1
+            nodes.extend((entry[b], exit_[b]))
+            index = solution.Value(routing.NextVar(index))
+        if len(nodes) > 1:
+            tours.append((*nodes, 0))
+    return tours
 
 
 def ortools(instance, limit) -> dict:
     """OR-Tools routing: node 2r + 1 / 2r + 2 = row r flown forward / reversed (r 0-based)."""
     from ortools.constraint_solver import pywrapcp, routing_enums_pb2
 
-    times = np.asarray(instance.times, dtype=float)
     rows, slots = (instance.node_count - 1) // 2, instance.slot_count
     entry = [start_node(r + 1) if o == 0 else end_node(r + 1) for r in range(rows) for o in (0, 1)]
     exit_ = [end_node(r + 1) if o == 0 else start_node(r + 1) for r in range(rows) for o in (0, 1)]
     count = 2 * rows + 1
-    matrices = []
-    for k in range(slots):
-        own = times[k]
-        cost = np.zeros((count, count))
-        for b in range(2 * rows):
-            cost[0, b + 1] = instance.setup_delays[k] + own[0, entry[b]] + own[entry[b], exit_[b]]
-            cost[b + 1, 0] = own[exit_[b], 0]
-            for a in range(2 * rows):
-                cost[a + 1, b + 1] = own[exit_[a], entry[b]] + own[entry[b], exit_[b]]
-        matrices.append(np.rint(cost * 1000).astype(np.int64).tolist())
+    matrices = _ortools_matrices(instance, entry, exit_)
     manager = pywrapcp.RoutingIndexManager(count, slots, 0)
     routing = pywrapcp.RoutingModel(manager)
     callbacks = []
@@ -188,11 +223,8 @@ def ortools(instance, limit) -> dict:
     dimension.SetGlobalSpanCostCoefficient(100)
     for r in range(rows):
         routing.AddDisjunction([manager.NodeToIndex(2 * r + 1), manager.NodeToIndex(2 * r + 2)], 10 ** 12, 1)
-    if instance.avoid_diagonals:  # eqs. 13–14: after a row flown forward, the next one is flown reversed
-        for a in range(2 * rows):
-            for b in range(2 * rows):
-                if a // 2 != b // 2 and a % 2 == b % 2:
-                    routing.NextVar(manager.NodeToIndex(a + 1)).RemoveValue(manager.NodeToIndex(b + 1))
+    if instance.avoid_diagonals:
+        _ortools_forbid_diagonals(routing, manager, 2 * rows)
     timeline = Timeline()
 
     def seen():
@@ -206,23 +238,13 @@ def ortools(instance, limit) -> dict:
     parameters.time_limit.FromMilliseconds(int(limit * 1000))
     solution = routing.SolveWithParameters(parameters)
     elapsed = time.monotonic() - timeline.start
-    tours = []
-    if solution is not None:
-        for k in range(slots):
-            index, nodes = routing.Start(k), [0]
-            index = solution.Value(routing.NextVar(index))
-            while not routing.IsEnd(index):
-                b = manager.IndexToNode(index) - 1
-                nodes.extend((entry[b], exit_[b]))
-                index = solution.Value(routing.NextVar(index))
-            if len(nodes) > 1:
-                tours.append((*nodes, 0))
+    tours = [] if solution is None else _ortools_tours(routing, manager, solution, entry, exit_, slots)
     tours += [()] * (slots - len(tours))  # used vehicles take the first launch slots (identical UAVs)
     found = [best for _, best, _ in timeline.points]
     last = timeline.reached(min(found)) if found else None
-    return {"tours": tuple(tours), "status": "feasible" if solution else "no solution", "bound": None, "gap": None,
-            "elapsed": elapsed, "first": timeline.first_plan(), "final": last, "five": timeline.best_by(FIVE_S),
-            "proof": None}
+    return {"tours": tuple(tours), "status": "feasible" if solution else "no solution", "bound": None,
+            "gap": None, "elapsed": elapsed, "first": timeline.first_plan(), "final": last,
+            "five": timeline.best_by(FIVE_S), "proof": None}
 
 
 def isolated(method, instance, limit: float) -> dict:
@@ -241,8 +263,8 @@ def isolated(method, instance, limit: float) -> dict:
         child.join()
     if outcome is not None:
         return outcome
-    return {"tours": (), "status": "killed", "bound": None, "gap": None, "elapsed": time.monotonic() - started,
-            "first": None, "five": None, "final": None, "proof": None}
+    return {"tours": (), "status": "killed", "bound": None, "gap": None,
+            "elapsed": time.monotonic() - started, "first": None, "five": None, "final": None, "proof": None}
 
 
 def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
@@ -255,7 +277,8 @@ def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
         for label, method, seconds in (("ours", ours, limit), ("paper", paper, limit),
                                        ("ortools", ortools, ortools_limit)):
             outcome = isolated(method, instance, seconds)
-            mission, problems = check(rows, base, fleet, times, outcome["tours"], outcome["status"], outcome["bound"])
+            mission, problems = check(rows, base, fleet, times, outcome["tours"], outcome["status"],
+                                      outcome["bound"])
             outcome.pop("tours")
             outcome.update(mission=mission, problems=problems)
             record[label] = outcome
@@ -286,29 +309,34 @@ def targets(records: list[dict], limit: float) -> list[str]:
     median = statistics.median(proof_times) if proof_times else None
     both = [r for r in small if r["ours"]["proof"] is not None and r["paper"]["proof"] is not None]
     speedups = [r["paper"]["proof"] / max(r["ours"]["proof"], 1e-3) for r in both]
-    met1 = len(proven) == len(small) and median is not None and median < 5 and all(s >= 20 for s in speedups)
-    lines.append(f"1. **Up to 20 rows and 4 UAVs: proven optimal, median under 5 s, ≥ 20× faster than the paper "
-                 f"formulation where it proves** — {'MET' if met1 else 'NOT MET'}: {len(proven)} of {len(small)} "
-                 f"proven within {limit:g} s; median time to proof {fmt(median)} s (unproven counted as ∞); the "
-                 f"paper formulation proves {len(both)} of them, speed-up to the same proof "
-                 f"{'min ' + f'{min(speedups):.1f}×, median {statistics.median(speedups):.1f}×' if speedups else '–'}.")
+    met1 = (len(proven) == len(small) and median is not None and median < 5
+            and all(s >= 20 for s in speedups))
+    speedup = (f"min {min(speedups):.1f}×, median {statistics.median(speedups):.1f}×" if speedups else "–")
+    lines.append(f"1. **Up to 20 rows and 4 UAVs: proven optimal, median under 5 s, ≥ 20× faster than the "
+                 f"paper formulation where it proves** — {'MET' if met1 else 'NOT MET'}: {len(proven)} of "
+                 f"{len(small)} proven within {limit:g} s; median time to proof {fmt(median)} s (unproven "
+                 f"counted as ∞); the paper formulation proves {len(both)} of them, speed-up to the same "
+                 f"proof {speedup}.")
     no_worse = [r for r in records if r["ours"]["five"] is not None and r["ortools"]["mission"] is not None
                 and r["ours"]["five"] <= r["ortools"]["mission"] * (1 + TOLERANCE)]
     compared = [r for r in records if r["ortools"]["mission"] is not None]
     small_gaps = [r["ours"]["gap"] for r in records if r["rows"] <= 20]
     large_gaps = [r["ours"]["gap"] for r in records if r["rows"] > 20]
     small_ok = all(g is not None and g <= 0.02 + 1e-12 for g in small_gaps)
-    large_median = statistics.median(g if g is not None else 1.0 for g in large_gaps) if large_gaps else None
+    large_median = (statistics.median(g if g is not None else 1.0 for g in large_gaps) if large_gaps
+                    else None)
     met2 = len(no_worse) == len(compared) and small_ok and large_median is not None and large_median <= 0.05
     worst_small = max((g for g in small_gaps if g is not None), default=None)
-    lines.append(f"2. **Within 5 s a plan no worse than OR-Tools' after its full limit; proven gap ≤ 2 % up to 20 "
-                 f"rows and median ≤ 5 % beyond, within 60 s** — {'MET' if met2 else 'NOT MET'} (time limit "
-                 f"{limit:g} s{'' if limit >= 60 else ', less than the 60 s of the target'}): at 5 s ours is "
-                 f"no worse than OR-Tools' final plan on {len(no_worse)} of {len(compared)} instances; largest gap up "
-                 f"to 20 rows {pct(worst_small)} ({sum(1 for g in small_gaps if g is not None and g <= 0.02)} of "
+    within_2 = sum(1 for g in small_gaps if g is not None and g <= 0.02)
+    lines.append(f"2. **Within 5 s a plan no worse than OR-Tools' after its full limit; proven gap ≤ 2 % "
+                 f"up to 20 rows and median ≤ 5 % beyond, within 60 s** — {'MET' if met2 else 'NOT MET'} "
+                 f"(time limit {limit:g} s{'' if limit >= 60 else ', less than the 60 s of the target'}): "
+                 f"at 5 s ours is no worse than OR-Tools' final plan on {len(no_worse)} of {len(compared)} "
+                 f"instances; largest gap up to 20 rows {pct(worst_small)} ({within_2} of "
                  f"{len(small_gaps)} within 2 %); median gap beyond 20 rows {pct(large_median)}.")
     worse = [r["name"] for r in records if r["paper"]["mission"] is not None
-             and (r["ours"]["mission"] is None or r["ours"]["mission"] > r["paper"]["mission"] * (1 + TOLERANCE))]
+             and (r["ours"]["mission"] is None
+                  or r["ours"]["mission"] > r["paper"]["mission"] * (1 + TOLERANCE))]
     lines.append(f"3. **On no instance worse than the paper formulation under the same limit** — "
                  f"{'MET' if not worse else 'NOT MET'}: worse on {len(worse)} of {len(records)}"
                  f"{' (' + ', '.join(worse) + ')' if worse else ''}.")
@@ -316,9 +344,9 @@ def targets(records: list[dict], limit: float) -> list[str]:
     differ = [r["name"] for r in proven_both
               if abs(r["ours"]["mission"] - r["paper"]["mission"]) > TOLERANCE * r["paper"]["mission"]]
     lines.append(f"4. **The same optimum as the paper formulation wherever both prove optimality** — "
-                 f"{'MET' if not differ else 'NOT MET'}: both prove {len(proven_both)} instances, optima differ on "
-                 f"{len(differ)}{' (' + ', '.join(differ) + ')' if differ else ''}; also a unit test "
-                 f"(tests/unit/test_strong_model.py) against the paper model and brute force.")
+                 f"{'MET' if not differ else 'NOT MET'}: both prove {len(proven_both)} instances, optima "
+                 f"differ on {len(differ)}{' (' + ', '.join(differ) + ')' if differ else ''}; also a unit "
+                 f"test (tests/unit/test_strong_model.py) against the paper model and brute force.")
     invalid = [f"{r['name']} ({label})" for r in records for label in ("ours", "paper", "ortools")
                if r[label]["problems"] and r[label]["problems"] != ["no plan"]]
     lines.append(f"\nEvery plan was checked by the independent validator: {len(invalid)} invalid"
@@ -334,16 +362,18 @@ def report(records: list[dict], limit: float, ortools_limit: float, quick: bool)
 
     header = (f"Run {datetime.datetime.now().isoformat(timespec='seconds')} on {platform.machine()} "
               f"({os.cpu_count()} cores), Python {platform.python_version()}, PuLP {pulp.__version__}, "
-              f"highspy {version('highspy')}, OR-Tools {ortools.__version__}. Time limit {limit:g} s per instance for "
-              f"ours and the paper formulation, {ortools_limit:g} s for OR-Tools; eqs. 13–14 on; HiGHS, gap 0. "
-              f"Produced by `bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring "
+              f"highspy {version('highspy')}, OR-Tools {ortools.__version__}. Time limit {limit:g} s "
+              f"per instance for ours and the paper formulation, {ortools_limit:g} s for OR-Tools; "
+              f"eqs. 13–14 on; HiGHS, gap 0. Produced by "
+              f"`bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring "
               f"for the method.")
-    legend = ("V = mission time (s) of the validated plan; LB = proven lower bound (s); times in s from the call: "
-              "first plan / final plan / proof; ours at 5 s = the best plan ours had found 5 s into the call. Ratios: "
-              "V ours ÷ V paper, V ours ÷ V OR-Tools, ours at 5 s ÷ V OR-Tools, proof time paper ÷ ours.")
-    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof | ours at 5 s | paper V "
-               "| paper gap | paper first | paper final | paper proof | OR-Tools V | OR-Tools final | ours/paper | "
-               "ours/OR | 5 s/OR | proof speed-up |")
+    legend = ("V = mission time (s) of the validated plan; LB = proven lower bound (s); times in s from "
+              "the call: first plan / final plan / proof; ours at 5 s = the best plan ours had found 5 s "
+              "into the call. Ratios: V ours ÷ V paper, V ours ÷ V OR-Tools, ours at 5 s ÷ V OR-Tools, "
+              "proof time paper ÷ ours.")
+    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof "
+               "| ours at 5 s | paper V | paper gap | paper first | paper final | paper proof "
+               "| OR-Tools V | OR-Tools final | ours/paper | ours/OR | 5 s/OR | proof speed-up |")
     out = [f"# Routing benchmark{' (quick subset)' if quick else ''} — issue 6", "", header, "",
            "## Against the targets of the issue", ""]
     out += targets(records, limit)
@@ -357,8 +387,8 @@ def report(records: list[dict], limit: float, ortools_limit: float, quick: bool)
                    f"{fmt(o['final'])} | {fmt(o['proof'])} | {fmt(o['five'], 1)} | {fmt(p['mission'], 1)} | "
                    f"{pct(p['gap'])} | "
                    f"{fmt(p['first'])} | {fmt(p['final'])} | {fmt(p['proof'])} | {fmt(g['mission'], 1)} | "
-                   f"{fmt(g['final'])} | {ratio(o['mission'], p['mission'])} | {ratio(o['mission'], g['mission'])} "
-                   f"| {ratio(o['five'], g['mission'])} | {speedup} |")
+                   f"{fmt(g['final'])} | {ratio(o['mission'], p['mission'])} | "
+                   f"{ratio(o['mission'], g['mission'])} | {ratio(o['five'], g['mission'])} | {speedup} |")
     return "\n".join(out) + "\n"
 
 
@@ -368,16 +398,19 @@ def main() -> None:
     parser.add_argument("--time-limit", type=float, default=None, help="seconds per solver (20, quick 8)")
     parser.add_argument("--only", nargs="*", help="instance names to run")
     parser.add_argument("--ortools-limit", type=float, default=None,
-                        help="seconds for OR-Tools (default: the time limit, at most 20 s, the target's 5–20 s)")
+                        help="seconds for OR-Tools (default: the time limit, at most 20 s, the target's "
+                             "5–20 s)")
     args = parser.parse_args()
     limit = args.time_limit or (8.0 if args.quick else 20.0)
     ortools_limit = args.ortools_limit or min(limit, 20.0)
-    paths = sorted(INSTANCES.glob("*.json"), key=lambda p: (json.loads(p.read_text())["rows"].__len__(), p.name))
+    paths = sorted(INSTANCES.glob("*.json"),
+                   key=lambda p: (json.loads(p.read_text())["rows"].__len__(), p.name))
     if args.quick:
         paths = [p for p in paths if json.loads(p.read_text())["quick"]]
     if args.only:
         paths = [p for p in paths if p.stem in args.only]
-    silence_highs_banner()  # once, before the solves fork: the plugin pays it once per QGIS session, not per solve
+    # once, before the solves fork: the plugin pays it once per QGIS session, not per solve
+    silence_highs_banner()
     records = solve_all(paths, limit, ortools_limit)
     target = REPO / "bench" / ("REPORT-quick.md" if args.quick else "REPORT.md")
     if not args.only:

@@ -12,9 +12,9 @@ as good as the first round even when the time budget cuts a later round short:
   longest time or an unproven round cannot leave a route longer than it needs to be.
 
 Formulations (issue 6): "strong" (the default) solves every round with
-:func:`.strong_model.solve_strong_model`, which starts from the plan of :mod:`.heuristic`,
-adds the bound of :mod:`.bounds` and returns the heuristic plan, with its gap, whenever the
-MILP finds nothing better; "paper" solves eqs. 5–16 exactly as the paper writes them
+:func:`.routing.pipeline.solve_by_pipeline`, which starts from the plan of :mod:`.routing.heuristic`,
+adds the bound of :mod:`.routing.bounds` and returns the best plan it knows, with its gap, whenever
+nothing proves better; "paper" solves eqs. 5–16 exactly as the paper writes them
 (:func:`.paper_model.solve_paper_model` without its valid inequalities). The progress bar moves as
 the best plan and the bound of a round close in on each other.
 
@@ -41,6 +41,14 @@ from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRo
 from .mission.validate import validate_plan
 from .progress import NullProgress, Progress
 from .routing.backends import make_solver
+from .routing.budget import (
+    FIRST_ROUND_SHARE,
+    LATER_ROUND_SHARE,
+    MIN_ROUND_S,
+    POLISH_SHARE,
+    ROUND_WORSE,
+    Deadline,
+)
 from .routing.graph import (
     BASE_NODE,
     EuclideanTransit,
@@ -55,16 +63,11 @@ from .routing.graph import (
 )
 from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
 from .routing.paper_model import solve_paper_model
+from .routing.pipeline import PipelineSettings, solve_by_pipeline
 from .units import minutes
-from .routing.strong_model import solve_strong_model
 
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
               "weighted_count": "minmax+count", "weighted_mean": "minmax+mean"}
-_FIRST_ROUND_SHARE = 0.7
-_LATER_ROUND_SHARE = 0.5
-_POLISH_SHARE = 0.25
-_MIN_ROUND_S = 0.05
-_WORSE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -91,16 +94,6 @@ _NO_PROGRESS = NullProgress()
 _STRAIGHT_LINES = EuclideanTransit()
 
 
-@dataclass
-class _Budget:
-    deadline: float
-
-    def remaining(self) -> float:
-        return self.deadline - time.monotonic()
-
-    def share(self, fraction: float) -> float:
-        return max(self.remaining() * fraction, _MIN_ROUND_S)
-
 
 def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveOptions = SolveOptions(),
                  progress: Progress = _NO_PROGRESS, transit: TransitModel = _STRAIGHT_LINES,
@@ -123,7 +116,7 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
                          f"got {times.shape}")
     _explain_infeasible(rows, fleet, times)
     _raise_if_canceled(progress)
-    budget = _Budget(time.monotonic() + options.time_limit_s)
+    budget = Deadline(options.time_limit_s)
     progress = _Monotone(progress)
     problem = _Problem(times, fleet, options, progress, budget)
     if options.balancing == "iterative":
@@ -131,7 +124,7 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     else:
         progress.report(0.05, tr("Solving the routing problem"))
         first = problem.solve_round(list(range(fleet.size)), list(range(1, len(rows) + 1)),
-                                    options.uav_count, budget.share(1.0))
+                                    options.uav_count, _round_time(budget, 1.0))
         problem.raise_if_unsolved(first)
         tours, status = problem.launched(first), first.status
     progress.report(0.95, tr("Building the plan"))
@@ -139,6 +132,11 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     _self_check(plan, sorted(tours), rows, fleet, times)
     progress.report(1.0, "")
     return plan
+
+
+def _round_time(budget: Deadline, fraction: float) -> float:
+    """Seconds for one balancing round: ``fraction`` of the time left, never less than :data:`.budget.MIN_ROUND_S`."""
+    return max(budget.share_of_rest(fraction), MIN_ROUND_S)
 
 
 def _check_request(rows: tuple[Row, ...], fleet: Fleet, options: SolveOptions) -> None:
@@ -206,7 +204,7 @@ class _Problem:
     """The mission's full travel times and setup delays, solved on subsets of UAVs and rows."""
 
     def __init__(self, times: np.ndarray, fleet: Fleet, options: SolveOptions, progress: Progress,
-                 budget: _Budget):
+                 budget: Deadline):
         self.times = times
         self.delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
         self.batteries = np.array([uav.max_flight_s for uav in fleet.uavs], dtype=float)
@@ -238,9 +236,9 @@ class _Problem:
         objective = objective or _OBJECTIVE[self.options.balancing]
         hook = self._progress_hook(len(positions) / ((self.times.shape[1] - 1) // 2))
         if self.options.formulation == "strong":
-            result = solve_strong_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
-                                        self.progress.is_canceled, objective, initial_tours=initial,
-                                        on_progress=hook)
+            settings = PipelineSettings(self.options.solver, self.options.mip_gap, self.progress.is_canceled,
+                                        objective, on_progress=hook)
+            result = solve_by_pipeline(instance, settings, time_limit_s, initial_tours=initial)
         else:
             result = solve_paper_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,
                                        self.progress.is_canceled, objective, initial_tours=initial,
@@ -298,21 +296,21 @@ class _Problem:
             self.progress.report(0.05 + 0.9 * (row_total - len(positions)) / row_total,
                                  tr("Solving the routing problem, round {round}").format(
                                      round=len(statuses) + 1))
-            if first is not None and self.budget.remaining() < _MIN_ROUND_S:
+            if first is not None and self.budget.remaining() < MIN_ROUND_S:
                 fixed.update(previous)
                 statuses.append(TIME_LIMIT)
                 break
             if len(slots) == 1:
                 share = 1.0
             else:
-                share = _FIRST_ROUND_SHARE if first is None else _LATER_ROUND_SHARE
-            result = self.solve_round(slots, positions, uav_count, self.budget.share(share),
+                share = FIRST_ROUND_SHARE if first is None else LATER_ROUND_SHARE
+            result = self.solve_round(slots, positions, uav_count, _round_time(self.budget, share),
                                       start=previous if first is not None else None)
             tours = self.launched(result)
             if first is None:
                 self.raise_if_unsolved(result)
                 first = result
-            elif not tours or self.mission_time(tours) > self.mission_time(previous) * (1 + _WORSE):
+            elif not tours or self.mission_time(tours) > self.mission_time(previous) * (1 + ROUND_WORSE):
                 fixed.update(previous)
                 statuses.append(TIME_LIMIT)
                 break
@@ -333,7 +331,7 @@ class _Problem:
     def _polish(self, slot: int, tour: tuple[int, ...]) -> tuple[int, ...]:
         """The quickest tour for ``slot`` over the rows of ``tour`` (never slower than ``tour``)."""
         positions = sorted({(node + 1) // 2 for node in tour if node != BASE_NODE})
-        result = self.solve_round([slot], positions, None, self.budget.share(_POLISH_SHARE), "minmax",
+        result = self.solve_round([slot], positions, None, _round_time(self.budget, POLISH_SHARE), "minmax",
                                   start={slot: tour})
         better = result.tours[slot]
         if better and self.land_time(slot, better) < self.land_time(slot, tour):

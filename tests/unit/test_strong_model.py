@@ -1,4 +1,5 @@
-"""The strong MILP (plugin/core/strong_model.py) and the FORMULATION option of plan_mission.
+"""The strong formulation: the solver pipeline (plugin/core/routing/pipeline.py) and its MILP
+(plugin/core/routing/strong_model.py), and the FORMULATION option of plan_mission.
 
 Optima are checked against brute force (test_bounds) and against the paper's own model (eqs. 5–16
 without added inequalities) wherever that one proves optimality; every plan is validated.
@@ -18,13 +19,14 @@ from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
-from uavcoverage.plugin.core.routing import strong_model
+from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing.backends import SolveOutcome
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.instance import NO_SOLUTION
 from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
-from uavcoverage.plugin.core.routing.strong_model import canonical_tours, solve_strong_model
+from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
+from uavcoverage.plugin.core.routing.strong_model import canonical_tours
 
 
 def never() -> bool:
@@ -32,19 +34,24 @@ def never() -> bool:
 
 
 def strong(instance, time_limit_s=20.0, **kwargs):
-    return solve_strong_model(instance, "highs", time_limit_s, 0.0, never, **kwargs)
+    return solve_by_pipeline(instance, PipelineSettings("highs", 0.0, never, **kwargs), time_limit_s)
+
+
+def milp_finds_nothing(*args, **kwargs):
+    """In place of :func:`.strong_model.solve_strong_milp`: the solver stops without a plan."""
+    return None, SolveOutcome(NO_SOLUTION, None)
 
 
 @pytest.fixture
 def milp_only(monkeypatch):
     """The strong model without its set-partitioning step (the path of instances too large for it)."""
-    monkeypatch.setattr(strong_model, "solve_by_partition", lambda *args, **kwargs: None)
+    monkeypatch.setattr(pipeline, "solve_by_partition", lambda *args, **kwargs: None)
 
 
 @pytest.fixture(params=["partition", "milp"])
 def either_path(request, monkeypatch):
     if request.param == "milp":
-        monkeypatch.setattr(strong_model, "solve_by_partition", lambda *args, **kwargs: None)
+        monkeypatch.setattr(pipeline, "solve_by_partition", lambda *args, **kwargs: None)
     return request.param
 
 
@@ -62,11 +69,12 @@ def test_the_optimum_is_the_brute_force_one(case, avoid_diagonals, either_path):
 
 
 PAPER_CASES = {
-    "square, 2 UAVs, no diagonals": (rectangle(4, 400.0), (200.0, -100.0), Fleet.uniform(2, 10.0, 3600.0, 2, 0.0),
-                                     True),
-    "square, 2 UAVs, diagonals": (rectangle(4, 400.0), (200.0, -100.0), Fleet.uniform(2, 10.0, 3600.0, 2, 0.0),
-                                  False),
-    "strip, one operator": (rectangle(4, 1600.0), (-200.0, 200.0), Fleet.uniform(3, 15.0, 1800.0, 1, 120.0), True),
+    "square, 2 UAVs, no diagonals": (rectangle(4, 400.0), (200.0, -100.0),
+                                     Fleet.uniform(2, 10.0, 3600.0, 2, 0.0), True),
+    "square, 2 UAVs, diagonals": (rectangle(4, 400.0), (200.0, -100.0),
+                                  Fleet.uniform(2, 10.0, 3600.0, 2, 0.0), False),
+    "strip, one operator": (rectangle(4, 1600.0), (-200.0, 200.0),
+                            Fleet.uniform(3, 15.0, 1800.0, 1, 120.0), True),
     "ragged, two operators": (ragged(4, 9), (600.0, -100.0), Fleet.uniform(3, 12.0, 1200.0, 2, 60.0), True),
 }
 
@@ -96,7 +104,8 @@ def test_the_solver_starts_from_the_heuristic_plan(milp_only):
     heard = []
     result = strong(instance, on_progress=lambda best, bound: heard.append((best, bound)))
     # the construction's plan, then the heuristic's as it improves, then the solver's incumbents
-    assert heard[0][0] == pytest.approx(as_result(instance, heuristic_tours(instance, 0.0)).objective_s, rel=1e-9)
+    constructed = as_result(instance, heuristic_tours(instance, 0.0)).objective_s
+    assert heard[0][0] == pytest.approx(constructed, rel=1e-9)
     first_best = as_result(instance, heuristic_tours(instance)).objective_s
     searched = next(i for i, (best, _) in enumerate(heard) if best == pytest.approx(first_best, rel=1e-9))
     assert all(later <= earlier for (earlier, _), (later, _) in pairwise(heard[:searched + 1]))
@@ -108,7 +117,7 @@ def test_the_solver_starts_from_the_heuristic_plan(milp_only):
 
 def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypatch, milp_only):
     rows, base, fleet, times, instance = unproven_instance()
-    monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
+    monkeypatch.setattr(pipeline, "solve_strong_milp", milp_finds_nothing)
     result = strong(instance)
     start = as_result(instance, heuristic_tours(instance)).objective_s
     lower = mission_lower_bound(instance)
@@ -121,19 +130,17 @@ def test_without_a_milp_plan_the_heuristic_plan_comes_back_with_its_gap(monkeypa
 
 def test_too_large_a_model_is_not_built(monkeypatch, milp_only):
     *_, instance = unproven_instance()
-    monkeypatch.setattr(strong_model, "MAX_LEGS", 0)
 
     def refuse(*args, **kwargs):
         raise AssertionError("the MILP was built")
 
-    monkeypatch.setattr(strong_model, "_StrongModel", refuse)
-    result = strong(instance, time_limit_s=2.0)
+    monkeypatch.setattr(pipeline, "solve_strong_milp", refuse)
+    result = strong(instance, time_limit_s=2.0, max_legs=0)
     assert result.status == "time limit" and 0 < result.gap < 1
 
 
 def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_only):
     *_, instance = unproven_instance()
-    monkeypatch.setattr(strong_model, "MAX_LEGS", 0)
     calls = []
 
     def recording(*args, **kwargs):
@@ -141,12 +148,13 @@ def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_o
         calls.append((args[1], kwargs.get("initial_tours"), tours, kwargs.get("persist")))
         return tours
 
-    monkeypatch.setattr(strong_model, "heuristic_tours", recording)
-    result = strong(instance, time_limit_s=3.0)
+    monkeypatch.setattr(pipeline, "heuristic_tours", recording)
+    result = strong(instance, time_limit_s=3.0, max_legs=0)
     budget, given, searched, persist = calls[-1]
     earlier = min(as_result(instance, tours).objective_s for _, _, tours, _ in calls[:-1])
-    assert given is not None and as_result(instance, given).objective_s <= earlier + 1e-9   # the best plan so far
-    assert budget > 1.0 and persist                                  # all of the 3 s left after the first 15 %
+    # the best plan so far
+    assert given is not None and as_result(instance, given).objective_s <= earlier + 1e-9
+    assert budget > 1.0 and persist  # all of the 3 s left after the first 15 %
     best = min(as_result(instance, given).objective_s, as_result(instance, searched).objective_s)
     assert result.objective_s == pytest.approx(best, rel=1e-9)
 
@@ -160,8 +168,9 @@ def test_canonical_order_is_never_slower_and_is_what_the_symmetry_cuts_want():
     ordered = canonical_tours(instance, shuffled)
     assert sorted(ordered) == sorted(tours)
     assert as_result(instance, ordered).objective_s <= as_result(instance, shuffled).objective_s + 1e-9
-    flights = [as_result(instance, ordered).objective_s and instance.land_time(k, t) - instance.setup_delays[k]
-               if t else 0.0 for k, t in enumerate(ordered)]
+    mission = as_result(instance, ordered).objective_s
+    flights = [mission and instance.land_time(k, t) - instance.setup_delays[k] if t else 0.0
+               for k, t in enumerate(ordered)]
     assert min(flights[:2]) >= max(flights[2:]) - 1e-9               # longer flights launch first
 
     def first_row(tour):
@@ -184,7 +193,7 @@ def spy(monkeypatch, name):
 
 @pytest.mark.parametrize("formulation", ["strong", "paper"])
 def test_plan_mission_honours_the_formulation(monkeypatch, formulation):
-    strong_calls, paper_calls = spy(monkeypatch, "solve_strong_model"), spy(monkeypatch, "solve_paper_model")
+    strong_calls, paper_calls = spy(monkeypatch, "solve_by_pipeline"), spy(monkeypatch, "solve_paper_model")
     rows, base, fleet = SMALL["field strip, setup"]
     plan = plan_mission(rows, base, fleet, SolveOptions(formulation=formulation, balancing="none",
                                                         time_limit_s=20))
@@ -207,7 +216,7 @@ def test_strong_is_the_default_and_unknown_formulations_are_refused():
 
 def test_plan_mission_returns_the_heuristic_plan_when_the_milp_finds_nothing(monkeypatch, milp_only):
     rows, base, fleet, *_ = unproven_instance()
-    monkeypatch.setattr(strong_model, "solve", lambda problem, solver: SolveOutcome(NO_SOLUTION, None))
+    monkeypatch.setattr(pipeline, "solve_strong_milp", milp_finds_nothing)
     plan = plan_mission(rows, base, fleet, SolveOptions(balancing="none", time_limit_s=10))
     assert validate_plan(plan, rows, fleet).ok
     assert plan.status == "time limit" and plan.gap > 0

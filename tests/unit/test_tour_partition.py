@@ -13,13 +13,13 @@ from test_heuristic import as_result, geometric, ragged, rectangle
 from test_milp_paper import check_as_plan
 from uavcoverage.plugin.core.errors import SolveCancelled
 from uavcoverage.plugin.core.mission.fleet import Fleet
+from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing import set_partition as tour_partition
-from uavcoverage.plugin.core.routing import strong_model
 from uavcoverage.plugin.core.routing.graph import path_time
 from uavcoverage.plugin.core.routing.held_karp import TooManyTours, quickest_tour, tour_table
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.instance import RoutingInstance
-from uavcoverage.plugin.core.routing.strong_model import solve_strong_model
+from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
 
 
 def never() -> bool:
@@ -119,15 +119,16 @@ def test_too_many_sets_leave_the_instance_to_the_milp(monkeypatch):
     monkeypatch.setattr(tour_partition, "MAX_TABLE_STATES", 10)
     assert partition(instance) is None
     built = []
-    real = strong_model._StrongModel
+    real = pipeline.solve_strong_milp
 
     def recording(*args, **kwargs):
         built.append(True)
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(strong_model, "_StrongModel", recording)
-    monkeypatch.setattr(strong_model, "heuristic_tours", lambda *args, **kwargs: None)   # so the bound cannot end it
-    result = solve_strong_model(instance, "highs", 20.0, 0.0, never)
+    monkeypatch.setattr(pipeline, "solve_strong_milp", recording)
+    # so the bound cannot end it
+    monkeypatch.setattr(pipeline, "heuristic_tours", lambda *args, **kwargs: None)
+    result = solve_by_pipeline(instance, PipelineSettings("highs", 0.0, never), 20.0)
     assert built and result.status == "optimal"
     assert result.objective_s == pytest.approx(brute_force_optimum(instance), rel=1e-7)
     assert check_as_plan(result, rows, base, fleet, times).ok
@@ -159,7 +160,8 @@ def test_sets_that_cannot_cover_every_row_prove_the_known_plan_without_a_master(
     assert best.status == "optimal"
     refuse_to_build(monkeypatch)
     again = partition(instance, best.tours)
-    assert again.status == "optimal" and again.tours == best.tours and again.lower_bound_s == again.objective_s
+    assert again.status == "optimal" and again.tours == best.tours
+    assert again.lower_bound_s == again.objective_s
     route = best.tours[0]
     assert again.objective_s == pytest.approx(
         60.0 + sum(times[0, a, b] for a, b in zip(route, route[1:])), rel=1e-9)
@@ -178,8 +180,8 @@ def test_the_strong_model_proves_twelve_rows_and_four_uavs_by_partition(monkeypa
     # 12 rows, 4 UAVs, 2 operators: beyond brute force; the MILP must not be needed
     rows, base, fleet = ragged(12, 21), (500.0, -200.0), Fleet.uniform(4, 12.0, 1500.0, 2, 90.0)
     times, instance = geometric(rows, base, fleet)
-    monkeypatch.setattr(strong_model, "_StrongModel", None)
-    result = solve_strong_model(instance, "highs", 30.0, 0.0, never)
+    monkeypatch.setattr(pipeline, "solve_strong_milp", None)
+    result = solve_by_pipeline(instance, PipelineSettings("highs", 0.0, never), 30.0)
     assert result.status == "optimal" and result.gap == pytest.approx(0.0, abs=1e-9)
     assert result.objective_s <= as_result(instance, heuristic_tours(instance)).objective_s + 1e-9
     report = check_as_plan(result, rows, base, fleet, times)

@@ -1,6 +1,6 @@
 """A proven lower bound on the mission time V of eqs. 5–16, from the work and setup structure.
 
-Notation: a plan launches UAVs 1 … m (the launch order of :mod:`.milp`); UAV k flies
+Notation: a plan launches UAVs 1 … m (the launch order of :mod:`.paper_model`); UAV k flies
 f_k seconds and lands at T_k = d_k + f_k (eqs. 6–7), f_k ≤ L_k (eq. 8), and V = max_k T_k.
 
 **Work.** The legs of m tours that fly all R rows split into three disjoint sets: the m

@@ -34,7 +34,8 @@ from itertools import pairwise
 import numpy as np
 import pulp
 
-from .backends import ProgressHook, make_solver, solve
+from .backends import ProgressHook, SolveOutcome, make_solver, solve
+from .budget import BINARY_ON
 from .graph import BASE_NODE, end_node, flight_lower_bound, row_count, start_node
 from .instance import DEFAULT_RHO, INFEASIBLE, NO_SOLUTION, OBJECTIVES, RoutingInstance, RoutingResult
 
@@ -48,87 +49,150 @@ def _variable(problem: pulp.LpProblem, name: str, low: float | None, up: float |
 
 
 class _Model:
-    """The PuLP problem of eqs. 5–16 for one instance, and its variables."""
+    """The PuLP problem of eqs. 5–16 for one instance, and its variables.
+
+    The constructor adds the equations in the order of the LP file; with ``valid_inequalities``
+    also those of the module docstring.
+    """
 
     def __init__(self, instance: RoutingInstance, objective: str, rho: float, valid_inequalities: bool):
-        times = np.asarray(instance.times, dtype=float)
-        slots, nodes = instance.slot_count, instance.node_count
-        rows = row_count(nodes)
-        self.instance = instance
-        problem = pulp.LpProblem("coverage_routing", pulp.LpMinimize)
-        arcs = [(i, j) for i in range(nodes) for j in range(nodes) if i != j]
-        x = {(k, i, j): _variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
-             for k in range(slots) for i, j in arcs}
-        longest = _variable(problem, "V", 0, None, pulp.LpContinuous)
-        delay = [_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
-        order = {i: _variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger) for i in range(1, nodes)}
-        launched = _variable(problem, "m", 0, slots, pulp.LpInteger)
+        self.instance, self.slots, self.nodes = instance, instance.slot_count, instance.node_count
+        self.problem = pulp.LpProblem("coverage_routing", pulp.LpMinimize)
+        self._add_variables()
+        self._build_flights()
+        self._add_objective(objective, rho)
+        for k in range(self.slots):
+            self._add_times(k)
+            self._add_battery(k)
+            self._add_launch_order(k)
+        self._add_entries()
+        self._add_flow()
+        self._add_subtour_elimination()
+        for row in range(1, row_count(self.nodes) + 1):
+            if instance.enforce_row_traversal:
+                self._add_row_traversal(row)
+            if instance.avoid_diagonals:
+                self._add_diagonal_ban(row)
+        self.count_bounds = _launch_count_bounds(instance) if valid_inequalities else [0.0] * self.slots
+        if valid_inequalities:
+            self._add_valid_inequalities()
+        self._add_launch_count()
 
-        flight = [pulp.lpSum(times[k, i, j] * x[k, i, j] for i, j in arcs if times[k, i, j] != 0)
-                  for k in range(slots)]
-        leaves_base = [pulp.lpSum(x[k, BASE_NODE, j] for j in range(1, nodes)) for k in range(slots)]
-        land = [flight[k] + delay[k] for k in range(slots)]
+    def _add_variables(self) -> None:
+        """X of every arc i ≠ j and UAV, V (eq. 5), d (eq. 7), u (eq. 11, 1 … N − 1) and m (eqs. 15–16)."""
+        problem, slots, nodes = self.problem, self.slots, self.nodes
+        self.arcs = [(i, j) for i in range(nodes) for j in range(nodes) if i != j]
+        self.x = {(k, i, j): _variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
+                  for k in range(slots) for i, j in self.arcs}
+        self.longest = _variable(problem, "V", 0, None, pulp.LpContinuous)
+        self.delay = [_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
+        self.order = {i: _variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger) for i in range(1, nodes)}
+        self.launched = _variable(problem, "m", 0, slots, pulp.LpInteger)
 
-        # (5) and the §3.2 weighted variants
+    def _build_flights(self) -> None:
+        """``flight[k]`` = Σ C_ij·X_ij^k, ``leaves_base[k]`` = Σ_j X_0j^k (UAV k launches) and
+        ``land[k]`` = flight[k] + d_k, its T_k of eq. 6."""
+        times, x, nodes = np.asarray(self.instance.times, dtype=float), self.x, self.nodes
+        self.flight = [pulp.lpSum(times[k, i, j] * x[k, i, j] for i, j in self.arcs if times[k, i, j] != 0)
+                       for k in range(self.slots)]
+        self.leaves_base = [pulp.lpSum(x[k, BASE_NODE, j] for j in range(1, nodes))
+                            for k in range(self.slots)]
+        self.land = [self.flight[k] + self.delay[k] for k in range(self.slots)]
+
+    def _add_objective(self, objective: str, rho: float) -> None:
+        """Eq. 5, min V; or the weighted variants of §3.2, V + ρ·m and V + ρ·mean(T_k) (over all M slots)."""
         if objective == "minmax":
-            problem += longest
+            self.problem += self.longest
         elif objective == "minmax+count":
-            problem += longest + rho * launched
+            self.problem += self.longest + rho * self.launched
         else:
-            problem += longest + (rho / slots) * pulp.lpSum(land)
+            self.problem += self.longest + (rho / self.slots) * pulp.lpSum(self.land)
 
-        for k in range(slots):
-            problem += land[k] <= longest, f"eq6_time_{k}"
-            problem += delay[k] == float(instance.setup_delays[k]) * leaves_base[k], f"eq7_setup_{k}"
-            problem += flight[k] <= float(instance.batteries[k]), f"eq8_battery_{k}"
-            problem += leaves_base[k] <= 1, f"one_launch_{k}"
-            if k > 0:
-                problem += leaves_base[k] <= leaves_base[k - 1], f"launch_order_{k}"
-        for j in range(1, nodes):  # (9)
-            problem += pulp.lpSum(x[k, i, j] for k in range(slots) for i in range(nodes) if i != j) == 1, \
-                f"eq9_enter_{j}"
-        for k in range(slots):  # (10)
+    def _add_times(self, k: int) -> None:
+        """Eqs. 6–7 for UAV k: T_k = d_k + flight ≤ V, d_k its setup delay if it leaves the base, else 0."""
+        self.problem += self.land[k] <= self.longest, f"eq6_time_{k}"
+        self.problem += self.delay[k] == float(self.instance.setup_delays[k]) * self.leaves_base[k], \
+            f"eq7_setup_{k}"
+
+    def _add_battery(self, k: int) -> None:
+        """Eq. 8 for UAV k: flight ≤ L_k."""
+        self.problem += self.flight[k] <= float(self.instance.batteries[k]), f"eq8_battery_{k}"
+
+    def _add_launch_order(self, k: int) -> None:
+        """The two launch constraints beyond eqs. 5–16 (module docstring): UAV k leaves the base at
+        most once, and only if UAV k − 1 does."""
+        leaves_base = self.leaves_base
+        self.problem += leaves_base[k] <= 1, f"one_launch_{k}"
+        if k > 0:
+            self.problem += leaves_base[k] <= leaves_base[k - 1], f"launch_order_{k}"
+
+    def _add_entries(self) -> None:
+        """Eq. 9: one UAV enters every node but the base, once."""
+        x, slots, nodes = self.x, self.slots, self.nodes
+        for j in range(1, nodes):
+            entering = pulp.lpSum(x[k, i, j] for k in range(slots) for i in range(nodes) if i != j)
+            self.problem += entering == 1, f"eq9_enter_{j}"
+
+    def _add_flow(self) -> None:
+        """Eq. 10: a UAV leaves every node it enters."""
+        x, nodes = self.x, self.nodes
+        for k in range(self.slots):
             for p in range(nodes):
                 entering = pulp.lpSum(x[k, i, p] for i in range(nodes) if i != p)
                 leaving = pulp.lpSum(x[k, p, j] for j in range(nodes) if j != p)
-                problem += entering - leaving == 0, f"eq10_flow_{k}_{p}"
-        for i in range(1, nodes):  # (11)
+                self.problem += entering - leaving == 0, f"eq10_flow_{k}_{p}"
+
+    def _add_subtour_elimination(self) -> None:
+        """Eq. 11 (MTZ): u_i − u_j + N·Σ_k X_ij^k ≤ N − 1 for all nodes i ≠ j but the base."""
+        nodes, order = self.nodes, self.order
+        for i in range(1, nodes):
             for j in range(1, nodes):
                 if i != j:
-                    problem += (order[i] - order[j] + nodes * pulp.lpSum(x[k, i, j] for k in range(slots))
-                                <= nodes - 1), f"eq11_mtz_{i}_{j}"
-        starts = [start_node(r) for r in range(1, rows + 1)]
-        ends = [end_node(r) for r in range(1, rows + 1)]
-        for s, e in zip(starts, ends):
-            forward = pulp.lpSum(x[k, s, e] for k in range(slots))
-            backward = pulp.lpSum(x[k, e, s] for k in range(slots))
-            if instance.enforce_row_traversal:  # (12)
-                problem += forward + backward == 1, f"eq12_row_{s}"
-            if instance.avoid_diagonals:
-                # (13): flown start → end, the UAV leaves the end for another end or the base
-                problem += forward == pulp.lpSum(
-                    x[k, e, j] for k in range(slots) for j in [BASE_NODE, *ends] if j != e), f"eq13_{s}"
-                # (14): flown end → start, it leaves the start for another start or the base
-                problem += backward == pulp.lpSum(
-                    x[k, s, j] for k in range(slots) for j in [BASE_NODE, *starts] if j != s), f"eq14_{s}"
-        count_bounds = _launch_count_bounds(instance) if valid_inequalities else [0.0] * slots
-        if valid_inequalities:
-            problem += leaves_base[0] == 1, "first_uav_launches"
-            problem += longest >= pulp.lpSum(
-                count_bounds[k] * (leaves_base[k] - (leaves_base[k + 1] if k + 1 < slots else 0))
-                for k in range(slots)), "bound_by_count"
-            for k in range(slots):
-                problem += flight[k] <= float(instance.batteries[k]) * leaves_base[k], f"flies_if_launched_{k}"
-                for j in range(1, nodes):
-                    problem += pulp.lpSum(x[k, i, j] for i in range(nodes) if i != j) <= leaves_base[k], \
-                        f"visits_if_launched_{k}_{j}"
-        problem += launched == pulp.lpSum(leaves_base), "eq15_count"
-        problem += launched <= slots, "eq16_count_max"
-        if instance.uav_count is not None:
-            problem += launched == instance.uav_count, "forced_count"
-        self.problem = problem
-        self.x, self.longest, self.delay, self.order, self.launched = x, longest, delay, order, launched
-        self.count_bounds = count_bounds
+                    self.problem += (order[i] - order[j] + nodes * self._flown(i, j) <= nodes - 1), \
+                        f"eq11_mtz_{i}_{j}"
+
+    def _flown(self, a: int, b: int) -> pulp.LpAffineExpression:
+        """Σ_k X_ab^k: some UAV flies from node a to node b."""
+        return pulp.lpSum(self.x[k, a, b] for k in range(self.slots))
+
+    def _add_row_traversal(self, row: int) -> None:
+        """Eq. 12 for ``row``: it is flown end to end, in one direction."""
+        s, e = start_node(row), end_node(row)
+        self.problem += self._flown(s, e) + self._flown(e, s) == 1, f"eq12_row_{s}"
+
+    def _add_diagonal_ban(self, row: int) -> None:
+        """Eqs. 13–14 for ``row``: flown start → end, the UAV leaves the end for another end or the
+        base (13); flown end → start, it leaves the start for another start or the base (14)."""
+        x, slots, rows = self.x, self.slots, range(1, row_count(self.nodes) + 1)
+        s, e = start_node(row), end_node(row)
+        starts, ends = [start_node(r) for r in rows], [end_node(r) for r in rows]
+        self.problem += self._flown(s, e) == pulp.lpSum(
+            x[k, e, j] for k in range(slots) for j in [BASE_NODE, *ends] if j != e), f"eq13_{s}"
+        self.problem += self._flown(e, s) == pulp.lpSum(
+            x[k, s, j] for k in range(slots) for j in [BASE_NODE, *starts] if j != s), f"eq14_{s}"
+
+    def _add_valid_inequalities(self) -> None:
+        """Inequalities that cut off no set of tours (module docstring): UAV 1 launches;
+        V ≥ Σ_m B(m)·(y_m − y_{m+1}); a UAV not launched neither flies nor enters any node."""
+        x, slots, nodes, leaves_base = self.x, self.slots, self.nodes, self.leaves_base
+        bounds = self.count_bounds
+        self.problem += leaves_base[0] == 1, "first_uav_launches"
+        self.problem += self.longest >= pulp.lpSum(
+            bounds[k] * (leaves_base[k] - (leaves_base[k + 1] if k + 1 < slots else 0))
+            for k in range(slots)), "bound_by_count"
+        for k in range(slots):
+            self.problem += self.flight[k] <= float(self.instance.batteries[k]) * leaves_base[k], \
+                f"flies_if_launched_{k}"
+            for j in range(1, nodes):
+                self.problem += pulp.lpSum(x[k, i, j] for i in range(nodes) if i != j) <= leaves_base[k], \
+                    f"visits_if_launched_{k}_{j}"
+
+    def _add_launch_count(self) -> None:
+        """Eqs. 15–16: m = Σ_k (UAV k launches) ≤ M, and m fixed when ``uav_count`` is given."""
+        self.problem += self.launched == pulp.lpSum(self.leaves_base), "eq15_count"
+        self.problem += self.launched <= self.slots, "eq16_count_max"
+        if self.instance.uav_count is not None:
+            self.problem += self.launched == self.instance.uav_count, "forced_count"
 
     def set_start(self, tours: tuple[tuple[int, ...], ...]) -> None:
         """Give every variable the value of these tours (a MIP start; the solver checks it)."""
@@ -154,7 +218,7 @@ class _Model:
         nodes = instance.node_count
         successor: list[dict[int, int]] = [{} for _ in range(instance.slot_count)]
         for (k, i, j), variable in self.x.items():
-            if (variable.varValue or 0.0) > 0.5:
+            if (variable.varValue or 0.0) > BINARY_ON:
                 if i in successor[k]:
                     return None
                 successor[k][i] = j
@@ -259,6 +323,18 @@ def bound_on_mission_time(bound: float | None, objective: str, rho: float,
     return max(bound, 0.0)
 
 
+def solve_model(model, start: tuple[tuple[int, ...], ...] | None,
+                solver) -> tuple[tuple[tuple[int, ...], ...] | None, SolveOutcome]:
+    """Run ``solver`` (of :func:`.backends.make_solver`) on ``model`` (a :class:`_Model` or a
+    :class:`.strong_model._StrongModel`: its ``problem``, ``set_start`` and ``tours``), from the MIP
+    start ``start`` when given: the tours it found (None when it found none) and its outcome."""
+    if start is not None:
+        model.set_start(start)
+    outcome = solve(model.problem, solver)
+    tours = model.tours() if outcome.status not in (INFEASIBLE, NO_SOLUTION) else None
+    return tours, outcome
+
+
 def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s: float, mip_gap: float,
                       is_canceled: Callable[[], bool], objective: str = "minmax",
                       rho: float = DEFAULT_RHO,
@@ -284,10 +360,7 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
     solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled, on_progress)
     model = _Model(instance, objective, rho, valid_inequalities)
     start = initial_tours if initial_tours is not None else contiguous_tours(instance)
-    if start is not None:
-        model.set_start(start)
-    outcome = solve(model.problem, solver)
-    tours = model.tours() if outcome.status not in (INFEASIBLE, NO_SOLUTION) else None
+    tours, outcome = solve_model(model, start, solver)
     if tours is None:
         status = outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION
         return RoutingResult((), None, None, status)

@@ -3,7 +3,7 @@
 A plan's mission time is set by its latest-landing UAV c (eq. 5). Take c's rows together with
 the rows of one or two UAVs flying nearby, at most :data:`REGION_ROWS` rows: on those rows and
 those UAVs alone (their own setup delays and batteries, all of them launched) the min-max
-problem is small enough for the exact set partitioning of :mod:`.tour_partition`. Its optimum
+problem is small enough for the exact set partitioning of :mod:`.set_partition`. Its optimum
 is never later than the routes they fly now; when it lands them all earlier than c does now,
 the plan takes it. Each accepted step removes one UAV from those landing at the plan's latest
 time without adding any, so the sorted landing times fall lexicographically and the search

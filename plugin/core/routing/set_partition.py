@@ -4,7 +4,7 @@ With the min-max objective (eq. 5), a plan is a choice of one set of rows S_k pe
 UAV k, the sets partitioning the rows, each flown by the quickest tour over it; its mission
 time is V = max_k (d_k + flight_k(S_k)) (eqs. 6–7) with flight_k(S_k) ≤ L_k (eq. 8). A plan
 better than a known one of mission time U uses only sets with d_k + flight_k(S) < U, and
-:func:`.subset_tours.tour_table` lists every such set with its exact least flight. So the
+:func:`.held_karp.tour_table` lists every such set with its exact least flight. So the
 master problem below has the same optimum as eqs. 5–16 whenever that optimum is below U, and
 its infeasibility proves the known plan optimal. Without a known plan the cap is the battery:
 then infeasibility proves that no plan exists.

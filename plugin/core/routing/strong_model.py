@@ -14,8 +14,9 @@ reversed (o = 1), and the binaries are the legs between passes, per UAV slot k:
 Constraints: every row flown once (eqs. 9 and 12 together); a UAV leaves every pass it
 enters (eq. 10); T_k = d_k·z_k + Σ leg times ≤ V (eqs. 6–7); flight ≤ L_k·z_k (eq. 8); a row
 only on a launched UAV; z_{k+1} ≤ z_k and z_1 = 1 (UAV k is the k-th launched, as in
-:mod:`.milp`). Then, cutting off no optimum:
+:mod:`.paper_model`). Then, cutting off no optimum:
 
+- no 2-cycle r ⇄ q on one UAV (a UAV flying both rows flies at most one leg between them);
 - the bound of :mod:`.bounds`: V ≥ Σ_m B(m)·(z_m − z_{m+1}), and exactly-m launches that
   B(m) proves impossible are forbidden;
 - symmetry breaking among identical UAVs (same times, same battery): within a batch of equal
@@ -24,70 +25,27 @@ only on a launched UAV; z_{k+1} ≤ z_k and z_1 = 1 (UAV k is the k-th launched,
   (putting the longer flights on the earlier launches never raises max_k T_k: d ≤ d' and
   f ≥ f' give max(d + f, d' + f') ≤ max(d + f', d' + f)); :func:`canonical_tours` puts any
   plan in that order without making it slower;
-- the plan of :mod:`.heuristic` as MIP start (HiGHS ``setSolution``, CBC ``-mips``), which is
-  also the solver's first incumbent and so its cutoff.
+- given a ceiling (the start plan's time), only plans no slower: UAV k flies at most
+  ceiling − d_k, hence at most n_k(ceiling) rows (:mod:`.bounds`).
 
-:func:`solve_strong_model` never returns a plan slower than the heuristic one, and when the
-heuristic plan already meets the bound it is returned as proven optimal without a solve. With
-the min-max objective it first tries the exact set partitioning of :mod:`.tour_partition`
-over every tour that could beat the heuristic plan; only when those tours are too many to
-list within :data:`PARTITION_SHARE` of the time limit does it go on: on instances small
-enough for the MILP below, the latest UAV's regions are re-solved exactly
-(:mod:`.region_search`), the heuristic's local search goes on from the best plan while it
-gains, and the MILP takes the time left. Instances whose leg count exceeds :data:`MAX_LEGS`
-are not handed to the MILP (building and solving them would not finish in a useful time): the
-local search goes on from the best plan for all the time left, and that plan comes back with
-its gap.
+:func:`solve_strong_milp` builds the model, gives it a plan as MIP start (HiGHS ``setSolution``,
+CBC ``-mips``; also the solver's first incumbent and so its cutoff) and solves it. When to solve
+it, from which plan and for how long is the last stage of :mod:`.pipeline`.
 """
 from __future__ import annotations
 
-import time
-from collections.abc import Callable
 from itertools import pairwise
 from math import isfinite
 
 import numpy as np
 import pulp
 
-from .backends import ProgressHook, make_solver, solve
-from .bounds import count_bounds, least_flights
+from .backends import SolveOutcome
+from .bounds import least_flights
+from .budget import BINARY_ON, TOLERANCE
 from .graph import BASE_NODE, end_node, path_time, row_count, start_node
-from .heuristic import heuristic_tours
-from .instance import (
-    DEFAULT_RHO,
-    INFEASIBLE,
-    NO_SOLUTION,
-    OBJECTIVES,
-    OPTIMAL,
-    TIME_LIMIT,
-    RoutingInstance,
-    RoutingResult,
-)
-from .paper_model import bound_on_mission_time
-from .region_search import improve_regions
-from .set_partition import solve_by_partition
-
-MAX_LEGS = 60_000
-"""Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14)."""
-HEURISTIC_SHARE = 0.15
-QUICK_SHARE = 0.02
-QUICK_MAX_S = 0.3
-"""Time for a first set-partitioning attempt against the heuristic's first plan (the small
-instances it proves take milliseconds; the others would spend it all listing in vain)."""
-PARTITION_SHARE = 0.4
-PARTITION_MAX_S = 5.0
-"""Time (share of the limit, at most seconds) for listing the tours that could beat the
-heuristic plan (:mod:`.tour_partition`); a listing that needs more grows beyond memory anyway."""
-REGION_SHARE = 0.5
-"""Share of the time left for re-solving the latest UAV's region (:mod:`.region_search`) when
-the listing gave up and the instance is small enough for the MILP."""
-SEARCH_SHARE = 0.5
-"""Most of the time left after that for the heuristic's local search, going on from the best
-plan until it stops gaining, before the MILP; on instances too large for the MILP it gets all
-of the time left."""
-HEURISTIC_MAX_S = 4.0
-"""The heuristic's local search ends by then, so that its best plan is known within 5 s at any limit."""
-_TOLERANCE = 1e-9
+from .instance import RoutingInstance
+from .paper_model import solve_model
 
 
 def _passes(rows: int) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
@@ -129,7 +87,8 @@ def _first_row(tour: tuple[int, ...]) -> int:
     return min((node + 1) // 2 for node in tour[1:-1]) if tour else 1 << 30
 
 
-def canonical_tours(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...]) -> tuple[tuple[int, ...], ...]:
+def canonical_tours(instance: RoutingInstance,
+                    tours: tuple[tuple[int, ...], ...]) -> tuple[tuple[int, ...], ...]:
     """The same routes reassigned among identical UAVs in the order the symmetry breaking
     demands: longer flights on earlier batches, within a batch by first row; never slower."""
     out = list(tours)
@@ -145,124 +104,200 @@ def canonical_tours(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...
 
 
 class _StrongModel:
+    """The PuLP problem of the strong formulation (module docstring) for one instance, and its variables.
+
+    The constructor adds the families of constraints in the order of the LP file; ``bounds`` are
+    B(1) … B(M) of :mod:`.bounds`, ``ceiling`` (or None) the time of the plan the solve starts from.
+    """
+
     def __init__(self, instance: RoutingInstance, objective: str, rho: float, bounds: list[float],
                  ceiling: float | None):
-        times = np.asarray(instance.times, dtype=float)
-        slots, rows = instance.slot_count, row_count(instance.node_count)
-        entry, exit_ = _passes(rows)
-        after = ((1,), (0,)) if instance.avoid_diagonals else ((0, 1), (0, 1))
-        self.instance, self.rows, self.entry, self.exit = instance, rows, entry, exit_
-        problem = pulp.LpProblem("coverage_routing_strong", pulp.LpMinimize)
-        binary = pulp.LpBinary
-        go = {(k, r, o): pulp.LpVariable(f"go_{k}_{r}_{o}", cat=binary)
-              for k in range(slots) for r in range(rows) for o in (0, 1)}
-        home = {(k, r, o): pulp.LpVariable(f"home_{k}_{r}_{o}", cat=binary)
-                for k in range(slots) for r in range(rows) for o in (0, 1)}
-        x = {(k, r, o, q, p): pulp.LpVariable(f"x_{k}_{r}_{o}_{q}_{p}", cat=binary)
-             for k in range(slots) for r in range(rows) for o in (0, 1)
-             for q in range(rows) if q != r for p in after[o]}
-        z = [pulp.LpVariable(f"z_{k}", cat=binary) for k in range(slots)]
-        longest = pulp.LpVariable("V", lowBound=0)
-        order = [pulp.LpVariable(f"u_{r}", lowBound=1, upBound=rows) for r in range(rows)]
-        into: dict[tuple[int, int, int], list] = {key: [go[key]] for key in go}
-        out_of: dict[tuple[int, int, int], list] = {key: [home[key]] for key in home}
-        pair: dict[tuple[int, int], list] = {}
-        both_ways: dict[tuple[int, int, int], list] = {}
-        for (k, r, o, q, p), var in x.items():
-            into[k, q, p].append(var)
-            out_of[k, r, o].append(var)
-            pair.setdefault((r, q), []).append(var)
-            both_ways.setdefault((k, min(r, q), max(r, q)), []).append(var)
-        flight = []
-        for k in range(slots):
+        self.instance, self.rows, self.bounds = instance, row_count(instance.node_count), bounds
+        self.entry, self.exit = _passes(self.rows)
+        self.problem = pulp.LpProblem("coverage_routing_strong", pulp.LpMinimize)
+        self._add_variables()
+        self._index_legs()
+        self._build_flights()
+        self._add_objective(objective, rho)
+        for k in range(instance.slot_count):
+            self._add_times(k)
+            self._add_battery(k)
+            self._add_launch(k)
+            self._add_flow(k)
+        self._add_row_coverage()
+        self._add_two_cycle_cuts()
+        if ceiling is not None:
+            self._add_ceiling(ceiling)
+        self._add_subtour_elimination()
+        self._add_count_bounds()
+        if instance.uav_count is not None:
+            self._add_forced_count()
+        self._add_symmetry_breaking()
+
+    def _add_variables(self) -> None:
+        """The binaries go, home and x of every leg (with eqs. 13–14 only the legs to the other
+        direction, p ≠ o: the diagonals do not exist), z of every launch, V (eq. 5) and the MTZ
+        order u of every row (eq. 11), 1 … R."""
+        slots, rows, binary = self.instance.slot_count, self.rows, pulp.LpBinary
+        self.after = ((1,), (0,)) if self.instance.avoid_diagonals else ((0, 1), (0, 1))
+        self.go = {(k, r, o): pulp.LpVariable(f"go_{k}_{r}_{o}", cat=binary)
+                   for k in range(slots) for r in range(rows) for o in (0, 1)}
+        self.home = {(k, r, o): pulp.LpVariable(f"home_{k}_{r}_{o}", cat=binary)
+                     for k in range(slots) for r in range(rows) for o in (0, 1)}
+        self.x = {(k, r, o, q, p): pulp.LpVariable(f"x_{k}_{r}_{o}_{q}_{p}", cat=binary)
+                  for k in range(slots) for r in range(rows) for o in (0, 1)
+                  for q in range(rows) if q != r for p in self.after[o]}
+        self.z = [pulp.LpVariable(f"z_{k}", cat=binary) for k in range(slots)]
+        self.longest = pulp.LpVariable("V", lowBound=0)
+        self.order = [pulp.LpVariable(f"u_{r}", lowBound=1, upBound=rows) for r in range(rows)]
+
+    def _index_legs(self) -> None:
+        """The legs into and out of every pass of a UAV, between every ordered pair of rows (all
+        UAVs), between every unordered pair of one UAV, and ``flown[k, r]``: UAV k flies row r."""
+        self.into: dict[tuple[int, int, int], list] = {key: [self.go[key]] for key in self.go}
+        self.out_of: dict[tuple[int, int, int], list] = {key: [self.home[key]] for key in self.home}
+        self.pair: dict[tuple[int, int], list] = {}
+        self.both_ways: dict[tuple[int, int, int], list] = {}
+        for (k, r, o, q, p), var in self.x.items():
+            self.into[k, q, p].append(var)
+            self.out_of[k, r, o].append(var)
+            self.pair.setdefault((r, q), []).append(var)
+            self.both_ways.setdefault((k, min(r, q), max(r, q)), []).append(var)
+        self.flown = {(k, r): pulp.lpSum(self.into[k, r, 0] + self.into[k, r, 1])
+                      for k in range(self.instance.slot_count) for r in range(self.rows)}
+
+    def _build_flights(self) -> None:
+        """``flight[k]``: UAV k's flight, the time of the legs it flies, each with the row it enters;
+        ``land[k]`` = d_k·z_k + flight[k], its T_k of eqs. 6–7."""
+        times, rows, after = np.asarray(self.instance.times, dtype=float), self.rows, self.after
+        entry, exit_ = self.entry, self.exit
+        self.flight = []
+        for k in range(self.instance.slot_count):
             own = times[k]
             terms = {}
             for r in range(rows):
                 for o in (0, 1):
                     a, b = entry[r][o], exit_[r][o]
-                    terms[go[k, r, o]] = own[BASE_NODE, a] + own[a, b]
-                    terms[home[k, r, o]] = own[b, BASE_NODE]
+                    terms[self.go[k, r, o]] = own[BASE_NODE, a] + own[a, b]
+                    terms[self.home[k, r, o]] = own[b, BASE_NODE]
                     for q in range(rows):
                         if q != r:
                             for p in after[o]:
                                 c = entry[q][p]
-                                terms[x[k, r, o, q, p]] = own[b, c] + own[c, exit_[q][p]]
-            flight.append(pulp.LpAffineExpression({var: float(c) for var, c in terms.items() if c != 0}))
-        land = [flight[k] + float(instance.setup_delays[k]) * z[k] for k in range(slots)]
-        if objective == "minmax":
-            problem += longest
-        elif objective == "minmax+count":
-            problem += longest + rho * pulp.lpSum(z)
-        else:
-            problem += longest + (rho / slots) * pulp.lpSum(land)
-        flown = {}
-        for k in range(slots):
-            problem += land[k] <= longest, f"time_{k}"
-            problem += flight[k] <= float(instance.batteries[k]) * z[k], f"battery_{k}"
-            problem += pulp.lpSum(go[k, r, o] for r in range(rows) for o in (0, 1)) == z[k], f"launch_{k}"
-            if k > 0:
-                problem += z[k] <= z[k - 1], f"launch_order_{k}"
-            for r in range(rows):
-                for o in (0, 1):
-                    problem += pulp.lpSum(into[k, r, o]) == pulp.lpSum(out_of[k, r, o]), f"flow_{k}_{r}_{o}"
-                flown[k, r] = pulp.lpSum(into[k, r, 0] + into[k, r, 1])
-                problem += flown[k, r] <= z[k], f"on_launched_{k}_{r}"
-        for r in range(rows):
-            problem += pulp.lpSum(flown[k, r] for k in range(slots)) == 1, f"row_{r}"
-        for (k, r, q), legs in both_ways.items():  # no 2-cycle r ⇄ q: x(S) ≤ y(S) − y_q, S = {r, q}
-            problem += pulp.lpSum(legs) <= flown[k, r], f"two_cycle_{k}_{r}_{q}"
-            problem += pulp.lpSum(legs) <= flown[k, q], f"two_cycle_{k}_{q}_{r}"
-        if ceiling is not None:
-            self._below(problem, ceiling, flight, flown, z, rows)
-        for (r, q), legs in pair.items():
-            back = pair.get((q, r), [])
-            problem += (order[r] - order[q] + rows * pulp.lpSum(legs) + (rows - 2) * pulp.lpSum(back)
-                        <= rows - 1), f"mtz_{r}_{q}"
-        problem += z[0] == 1, "first_uav_launches"
-        exactly = [z[m - 1] - (z[m] if m < slots else 0) for m in range(1, slots + 1)]
-        for m, bound in enumerate(bounds, start=1):
-            if not isfinite(bound):
-                problem += exactly[m - 1] == 0, f"impossible_count_{m}"
-        problem += longest >= pulp.lpSum(b * e for b, e in zip(bounds, exactly) if isfinite(b)), "bound_by_count"
-        if instance.uav_count is not None:
-            problem += pulp.lpSum(z) == instance.uav_count, "forced_count"
-        self._break_symmetry(problem, flown, flight, rows)
-        self.problem, self.go, self.home, self.x, self.z = problem, go, home, x, z
-        self.longest, self.order, self.bounds = longest, order, bounds
+                                terms[self.x[k, r, o, q, p]] = own[b, c] + own[c, exit_[q][p]]
+            self.flight.append(pulp.LpAffineExpression({var: float(c) for var, c in terms.items() if c != 0}))
+        self.land = [self.flight[k] + float(self.instance.setup_delays[k]) * self.z[k]
+                     for k in range(self.instance.slot_count)]
 
-    def _below(self, problem, ceiling: float, flight, flown, z, rows: int) -> None:
+    def _add_objective(self, objective: str, rho: float) -> None:
+        """Eq. 5, min V; or the weighted variants of §3.2, V + ρ·m and V + ρ·mean(T_k) (over all M slots)."""
+        if objective == "minmax":
+            self.problem += self.longest
+        elif objective == "minmax+count":
+            self.problem += self.longest + rho * pulp.lpSum(self.z)
+        else:
+            self.problem += self.longest + (rho / self.instance.slot_count) * pulp.lpSum(self.land)
+
+    def _add_times(self, k: int) -> None:
+        """Eqs. 6–7 for UAV k: T_k = d_k·z_k + flight ≤ V (its setup delay counts if it launches)."""
+        self.problem += self.land[k] <= self.longest, f"time_{k}"
+
+    def _add_battery(self, k: int) -> None:
+        """Eq. 8 for UAV k: flight ≤ L_k·z_k (none at all unless it launches)."""
+        self.problem += self.flight[k] <= float(self.instance.batteries[k]) * self.z[k], f"battery_{k}"
+
+    def _add_launch(self, k: int) -> None:
+        """Eq. 15 for UAV k: it leaves the base once if launched (Σ go = z_k, so m = Σ z), and only
+        if UAV k − 1 launches (z_k ≤ z_{k−1}: UAV k is the k-th launched, as eq. 7 assumes)."""
+        go, z = self.go, self.z
+        leaves = pulp.lpSum(go[k, r, o] for r in range(self.rows) for o in (0, 1))
+        self.problem += leaves == z[k], f"launch_{k}"
+        if k > 0:
+            self.problem += z[k] <= z[k - 1], f"launch_order_{k}"
+
+    def _add_flow(self, k: int) -> None:
+        """Eq. 10 for UAV k: it leaves every pass it enters; and it flies a row only if launched."""
+        for r in range(self.rows):
+            for o in (0, 1):
+                self.problem += (pulp.lpSum(self.into[k, r, o]) == pulp.lpSum(self.out_of[k, r, o]),
+                                 f"flow_{k}_{r}_{o}")
+            self.problem += self.flown[k, r] <= self.z[k], f"on_launched_{k}_{r}"
+
+    def _add_row_coverage(self) -> None:
+        """Eqs. 9 and 12 together: one UAV enters every row, once, in one of its two directions."""
+        slots = range(self.instance.slot_count)
+        for r in range(self.rows):
+            self.problem += pulp.lpSum(self.flown[k, r] for k in slots) == 1, f"row_{r}"
+
+    def _add_two_cycle_cuts(self) -> None:
+        """Valid inequalities: no 2-cycle r ⇄ q on one UAV, x(S) ≤ y(S) − y_q with S = {r, q}."""
+        for (k, r, q), legs in self.both_ways.items():
+            self.problem += pulp.lpSum(legs) <= self.flown[k, r], f"two_cycle_{k}_{r}_{q}"
+            self.problem += pulp.lpSum(legs) <= self.flown[k, q], f"two_cycle_{k}_{q}_{r}"
+
+    def _add_ceiling(self, ceiling: float) -> None:
         """Keep only plans with V ≤ ``ceiling`` (the start plan's time, so the start stays):
         UAV k then flies at most ceiling − d_k, hence at most n_k(ceiling) rows (:mod:`.bounds`)."""
-        instance = self.instance
+        instance, rows, z = self.instance, self.rows, self.z
         for k in range(instance.slot_count):
             spare = ceiling - float(instance.setup_delays[k])
-            fits = np.nonzero(least_flights(instance, k) <= spare * (1 + _TOLERANCE))[0]
+            fits = np.nonzero(least_flights(instance, k) <= spare * (1 + TOLERANCE))[0]
             most = int(fits[-1]) + 1 if len(fits) else 0          # φ_k need not grow with n
             if spare < float(instance.batteries[k]):
-                problem += flight[k] <= max(spare, 0.0) * z[k], f"ceiling_{k}"
+                self.problem += self.flight[k] <= max(spare, 0.0) * z[k], f"ceiling_{k}"
             if most < rows:
-                problem += pulp.lpSum(flown[k, r] for r in range(rows)) <= most * z[k], f"ceiling_rows_{k}"
+                flies = pulp.lpSum(self.flown[k, r] for r in range(rows))
+                self.problem += flies <= most * z[k], f"ceiling_rows_{k}"
 
-    def _break_symmetry(self, problem, flown, flight, rows: int) -> None:
+    def _add_subtour_elimination(self) -> None:
+        """Eq. 11 (MTZ) over rows, lifted (Desrochers–Laporte) by the legs q → r back."""
+        rows, order = self.rows, self.order
+        for (r, q), legs in self.pair.items():
+            back = self.pair.get((q, r), [])
+            self.problem += (order[r] - order[q] + rows * pulp.lpSum(legs) + (rows - 2) * pulp.lpSum(back)
+                             <= rows - 1), f"mtz_{r}_{q}"
+
+    def _add_count_bounds(self) -> None:
+        """Valid inequalities of :mod:`.bounds` on m (eqs. 15–16): UAV 1 launches, no count m that
+        B(m) = ∞ proves impossible, and V ≥ Σ_m B(m)·(z_m − z_{m+1})."""
+        z, slots = self.z, self.instance.slot_count
+        self.problem += z[0] == 1, "first_uav_launches"
+        exactly = [z[m - 1] - (z[m] if m < slots else 0) for m in range(1, slots + 1)]
+        for m, bound in enumerate(self.bounds, start=1):
+            if not isfinite(bound):
+                self.problem += exactly[m - 1] == 0, f"impossible_count_{m}"
+        by_count = pulp.lpSum(b * e for b, e in zip(self.bounds, exactly) if isfinite(b))
+        self.problem += self.longest >= by_count, "bound_by_count"
+
+    def _add_forced_count(self) -> None:
+        """Eq. 15 with m fixed: exactly ``uav_count`` UAVs launch."""
+        self.problem += pulp.lpSum(self.z) == self.instance.uav_count, "forced_count"
+
+    def _add_symmetry_breaking(self) -> None:
+        """Among identical UAVs (module docstring): within a batch the routes in the order of their
+        first rows; across batches longer flights on the earlier launches."""
+        flown, rows = self.flown, self.rows
         for run in identical_runs(self.instance):
             batches = _batches(self.instance, run)
             for batch in batches:
                 for k, nxt in pairwise(batch):
                     for r in range(rows):
-                        problem += flown[nxt, r] <= pulp.lpSum(flown[k, q] for q in range(r)), f"sym_{nxt}_{r}"
+                        before = pulp.lpSum(flown[k, q] for q in range(r))
+                        self.problem += flown[nxt, r] <= before, f"sym_{nxt}_{r}"
             for earlier, later in pairwise(batches):
                 for k in earlier:
                     for j in later:
-                        problem += flight[k] >= flight[j], f"longer_first_{k}_{j}"
+                        self.problem += self.flight[k] >= self.flight[j], f"longer_first_{k}_{j}"
 
     def set_start(self, tours: tuple[tuple[int, ...], ...]) -> None:
+        """Give every variable the value of these tours (a MIP start; the solver checks it)."""
         for group in (self.go, self.home, self.x):
             for var in group.values():
                 var.setInitialValue(0)
         for k, tour in enumerate(tours):
             self.z[k].setInitialValue(1 if tour else 0)
             passes = [self._pass(tour[i]) for i in range(1, len(tour) - 1, 2)]
-            for position, (r, o) in enumerate(passes, start=1):
+            for position, (r, _) in enumerate(passes, start=1):
                 self.order[r].setInitialValue(position)
             if passes:
                 self.go[(k, *passes[0])].setInitialValue(1)
@@ -281,7 +316,7 @@ class _StrongModel:
     def tours(self) -> tuple[tuple[int, ...], ...] | None:
         """Follow the legs of every slot; None if they do not form tours covering every row."""
         def on(var) -> bool:
-            return (var.varValue or 0.0) > 0.5
+            return (var.varValue or 0.0) > BINARY_ON
 
         following: dict[tuple[int, int, int], tuple[int, int]] = {}
         for (k, r, o, q, p), var in self.x.items():
@@ -309,158 +344,10 @@ class _StrongModel:
         return tuple(tours) if visited == list(range(1, self.instance.node_count)) else None
 
 
-def _result(instance: RoutingInstance, tours, status: str, bound: float | None) -> RoutingResult:
-    mission = instance.mission_time(tours)
-    if bound is None or not isfinite(bound):
-        return RoutingResult(tours, mission, None, status)
-    result = RoutingResult(tours, mission, min(bound, mission), status)
-    if status == TIME_LIMIT and result.gap <= _TOLERANCE:
-        return RoutingResult(tours, mission, result.lower_bound_s, OPTIMAL)
-    return result
-
-
-def solve_strong_model(instance: RoutingInstance, solver_name: str, time_limit_s: float, mip_gap: float,
-                       is_canceled: Callable[[], bool], objective: str = "minmax", rho: float = DEFAULT_RHO,
-                       initial_tours: tuple[tuple[int, ...], ...] | None = None,
-                       on_progress: ProgressHook | None = None) -> RoutingResult:
-    """Solve ``instance`` with the strong model; same contract as :func:`.paper_model.solve_paper_model`.
-
-    The heuristic plan (or ``initial_tours`` when faster) starts the solve; its value and the
-    bound of :mod:`.bounds` reach ``on_progress`` first. When the MILP finds nothing better
-    within the limit, the heuristic plan is returned with status "time limit" and its gap;
-    "infeasible" only when the solver proves it and no plan is known.
-    """
-    if objective not in OBJECTIVES:
-        raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
-    started = time.monotonic()
-    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled, on_progress)  # checks the inputs
-    bounds = count_bounds(instance)
-    allowed = [bounds[instance.uav_count - 1]] if instance.uav_count is not None else bounds
-    lower = min(allowed)
-    if not isfinite(lower):
-        return RoutingResult((), None, None, INFEASIBLE)
-    candidates = [initial_tours] if initial_tours is not None and _feasible(instance, initial_tours) else []
-    if objective == "minmax":
-        quick = _quick_partition(instance, solver_name, min(QUICK_SHARE * time_limit_s, QUICK_MAX_S), mip_gap,
-                                 lower, is_canceled, on_progress)
-        if quick is not None and quick.status == OPTIMAL:
-            return _with_bound(instance, quick, lower)
-        if quick is not None and quick.tours:
-            candidates.append(quick.tours)
-            lower = max(lower, quick.lower_bound_s or 0.0)
-    budget = min(HEURISTIC_MAX_S, HEURISTIC_SHARE * time_limit_s)
-    candidates.append(heuristic_tours(instance, budget, is_canceled, target_s=lower,
-                                      on_plan=_news(instance, candidates, lower, on_progress)))
-    start = min((tours for tours in candidates if tours is not None and any(tours)),
-                key=instance.mission_time, default=None)
-    if start is not None:
-        start = canonical_tours(instance, start)
-        if on_progress is not None:
-            on_progress(instance.mission_time(start), lower)
-        if objective == "minmax" and instance.mission_time(start) <= lower * (1 + max(mip_gap, _TOLERANCE)):
-            return _result(instance, start, OPTIMAL, lower)
-    milp = leg_count(instance) <= MAX_LEGS
-    if objective == "minmax":
-        listing = min(PARTITION_SHARE * time_limit_s, PARTITION_MAX_S)
-        exact = solve_by_partition(instance, start, solver_name, time.monotonic() + listing,
-                                   time_limit_s - (time.monotonic() - started), mip_gap, is_canceled, on_progress)
-        if exact is not None:
-            return _with_bound(instance, exact, lower)
-        if start is not None:
-            if milp:
-                hear = None if on_progress is None else (lambda best: on_progress(best, lower))
-                remaining = time_limit_s - (time.monotonic() - started)
-                start = canonical_tours(instance, improve_regions(
-                    instance, start, solver_name, time.monotonic() + REGION_SHARE * remaining, is_canceled, hear))
-            remaining = time_limit_s - (time.monotonic() - started)
-            start = _searched_on(instance, start, (SEARCH_SHARE if milp else 1.0) * remaining - 0.05,
-                                 is_canceled, lower, on_progress, persist=not milp)
-    remaining = time_limit_s - (time.monotonic() - started)
-    if not milp or remaining <= 0.05:
-        if start is None:
-            return RoutingResult((), None, None, NO_SOLUTION)
-        return _result(instance, start, TIME_LIMIT, lower)
-    solver.timeLimit = remaining
-    ceiling = instance.mission_time(start) if start is not None and objective == "minmax" else None
-    model = _StrongModel(instance, objective, rho, bounds, ceiling)
-    if start is not None:
-        model.set_start(start)
-    outcome = solve(model.problem, solver)
-    tours = model.tours() if outcome.status not in (INFEASIBLE, NO_SOLUTION) else None
-    if tours is None:
-        if start is not None:
-            return _result(instance, start, TIME_LIMIT, lower)
-        return RoutingResult((), None, None, outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION)
-    solved = bound_on_mission_time(outcome.bound, objective, rho, instance)
-    bound = lower if solved is None else max(lower, solved)
-    if start is not None and objective == "minmax" and instance.mission_time(start) < instance.mission_time(tours):
-        tours = start
-    return _result(instance, tours, outcome.status, bound)
-
-
-def _quick_partition(instance: RoutingInstance, solver_name: str, seconds: float, mip_gap: float, lower: float,
-                     is_canceled: Callable[[], bool], on_progress: ProgressHook | None) -> RoutingResult | None:
-    """The set partitioning of :mod:`.tour_partition` against the heuristic's first plan (its
-    construction and one descent, a few milliseconds), all within ``seconds``: small instances
-    are proven here before the heuristic's longer search would even end."""
-    first = heuristic_tours(instance, 0.0, is_canceled)
-    if first is None:
-        return None
-    first = canonical_tours(instance, first)
-    if on_progress is not None:
-        on_progress(instance.mission_time(first), lower)
-    return solve_by_partition(instance, first, solver_name,
-                              time.monotonic() + seconds, seconds, mip_gap, is_canceled, on_progress)
-
-
-def _searched_on(instance: RoutingInstance, start: tuple[tuple[int, ...], ...], seconds: float,
-                 is_canceled: Callable[[], bool], lower: float, on_progress: ProgressHook | None,
-                 persist: bool) -> tuple[tuple[int, ...], ...]:
-    """``start``, or the plan the heuristic's local search reaches from it within ``seconds``
-    (all of them with ``persist``, else until it stops gaining) when that is quicker."""
-    if seconds <= 0:
-        return start
-    searched = heuristic_tours(instance, seconds, is_canceled, target_s=lower,
-                               on_plan=_news(instance, [start], lower, on_progress), initial_tours=start,
-                               persist=persist)
-    return canonical_tours(instance, searched) if instance.mission_time(searched) < instance.mission_time(start) \
-        else start
-
-
-def _news(instance: RoutingInstance, known: list, lower: float,
-          on_progress: ProgressHook | None) -> Callable[[float], None] | None:
-    """Pass the heuristic's plans on to ``on_progress`` as it finds them, those better than
-    the ``known`` plans only."""
-    if on_progress is None:
-        return None
-    best = min((instance.mission_time(tours) for tours in known if tours), default=float("inf"))
-
-    def hear(mission: float) -> None:
-        if mission < best:
-            on_progress(mission, lower)
-
-    return hear
-
-
-def _with_bound(instance: RoutingInstance, result: RoutingResult, lower: float) -> RoutingResult:
-    """``result`` with the bound of :mod:`.bounds` when that one is higher."""
-    if not result.tours or (result.lower_bound_s is not None and result.lower_bound_s >= lower):
-        return result
-    return _result(instance, result.tours, result.status, lower)
-
-
-def _feasible(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...]) -> bool:
-    """``tours`` fly every row once, end to end, launch in order and fit the batteries."""
-    launched = [bool(tour) for tour in tours]
-    if len(tours) != instance.slot_count or launched != sorted(launched, reverse=True):
-        return False
-    passes = [pair for tour in tours for pair in zip(tour[1:-1:2], tour[2:-1:2])]
-    if sorted(node for pair in passes for node in pair) != list(range(1, instance.node_count)):
-        return False
-    if any((a + 1) // 2 != (b + 1) // 2 for a, b in passes):
-        return False
-    if instance.avoid_diagonals and any(
-            a % 2 != b % 2 for tour in tours for a, b in zip(tour[2:-2:2], tour[3:-1:2])):
-        return False
-    return all(path_time(np.asarray(instance.times[k]), tour) <= instance.batteries[k] * (1 + _TOLERANCE)
-               for k, tour in enumerate(tours) if tour)
+def solve_strong_milp(instance: RoutingInstance, objective: str, rho: float, bounds: list[float], solver, *,
+                      ceiling: float | None = None, start: tuple[tuple[int, ...], ...] | None = None
+                      ) -> tuple[tuple[tuple[int, ...], ...] | None, SolveOutcome]:
+    """The strong model of ``instance`` (``bounds``: B(1) … B(M) of :mod:`.bounds`; with ``ceiling``
+    only plans no slower), started from ``start`` when given and solved by ``solver`` (of
+    :func:`.backends.make_solver`): its tours, None when it found none, and the solver's outcome."""
+    return solve_model(_StrongModel(instance, objective, rho, bounds, ceiling), start, solver)
