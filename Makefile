@@ -9,7 +9,8 @@ NO_TESTS_OK := || test $$? -eq 5
 LRELEASE := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease /usr/lib/qt6/bin/lrelease) lrelease)
 VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 
-.PHONY: setup demo test test-unit test-qgis test-cli lint package translations clean bench bench-quick
+.PHONY: setup demo test test-unit test-qgis test-cli lint package translations changelog clean bench \
+	bench-quick
 
 setup:
 	@scripts/setup.sh
@@ -36,8 +37,23 @@ test-qgis: translations
 test-cli: translations
 	$(PYTEST) -p no:qgis tests/cli
 
+# ruff (whole repository) and mypy (plugin/core) read pyproject.toml. vermin reads no pyproject: the minimum
+# Python (3.9, QGIS 3.22 on Windows) is its -t here and in .pre-commit-config.yaml, beside ruff's
+# target-version and mypy's python_version. Annotations are never evaluated at run time (postponed by
+# `from __future__ import annotations`, no get_type_hints), hence --no-eval-annotations. Every tool runs
+# even when an earlier one fails; the target fails if any did.
+VERMIN_FLAGS := -t=3.9- --violations --no-tips --no-eval-annotations --no-make-paths-absolute -q -vvv
+
 lint: setup
-	$(PY) -m ruff check .
+	@status=0; \
+	echo "== ruff"; .venv/bin/ruff check --output-format concise . || status=1; \
+	echo "== mypy"; .venv/bin/mypy || status=1; \
+	echo "== vermin (Python 3.9)"; .venv/bin/vermin $(VERMIN_FLAGS) plugin __init__.py || status=1; \
+	exit $$status
+
+# metadata.txt's changelog= (what the QGIS plugin repository shows) from CHANGELOG.md; standard library only.
+changelog:
+	python3 scripts/changelog.py
 
 package: translations
 	$(PY) scripts/package.py dist/uavcoverage-$(VERSION).zip

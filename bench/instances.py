@@ -98,8 +98,8 @@ def battery_s(rows: list[list[float]], base: tuple[float, float], uavs: int, ope
     factor = 1.8 if kind == "medium" else 1.3
     battery = float(max(factor * sum(lengths) / uavs, 1.1 * sortie) / SPEED)
     fleet = Fleet.uniform(uavs, SPEED, battery, operators, setup_s)
-    times = travel_times(node_points(base, [Row(int(r[0]), (r[1], r[2]), (r[3], r[4]), int(r[5])) for r in rows]),
-                         fleet, EuclideanTransit())
+    row_objects = [Row(int(r[0]), (r[1], r[2]), (r[3], r[4]), int(r[5])) for r in rows]
+    times = travel_times(node_points(base, row_objects), fleet, EuclideanTransit())
     delays = np.array([fleet.setup_delay(k) for k in range(1, uavs + 1)])
     while contiguous_tours(RoutingInstance(times, delays, np.full(uavs, battery))) is None:
         battery *= 1.05
@@ -124,19 +124,20 @@ def paper_instances() -> list[dict]:
     example_rows = [[r, 0.0, 10.0 * r, 100.0, 10.0 * r, r] for r in range(1, 9)]
     given = {"row_seconds": [2.5 * MINUTE] * 8, "other_legs_seconds": 0.0}
     out = [
-        {"name": "paper-3.2-m3-o1", "family": "paper §3.2 example", "rows": example_rows, "base": [-50.0, 0.0],
-         "uavs": 3, "operators": 1, "setup_s": 10 * MINUTE, "battery_s": 60 * MINUTE, "speed_ms": 1.0,
-         "given_times": given, "quick": True},
-        {"name": "paper-3.2-m5-o2", "family": "paper §3.2 example", "rows": example_rows, "base": [-50.0, 0.0],
-         "uavs": 5, "operators": 2, "setup_s": 10 * MINUTE, "battery_s": 60 * MINUTE, "speed_ms": 1.0,
-         "given_times": given, "quick": False},
+        {"name": "paper-3.2-m3-o1", "family": "paper §3.2 example", "rows": example_rows,
+         "base": [-50.0, 0.0], "uavs": 3, "operators": 1, "setup_s": 10 * MINUTE, "battery_s": 60 * MINUTE,
+         "speed_ms": 1.0, "given_times": given, "quick": True},
+        {"name": "paper-3.2-m5-o2", "family": "paper §3.2 example", "rows": example_rows,
+         "base": [-50.0, 0.0], "uavs": 5, "operators": 2, "setup_s": 10 * MINUTE, "battery_s": 60 * MINUTE,
+         "speed_ms": 1.0, "given_times": given, "quick": False},
     ]
     field_rows = [[i + 1, 0.0, 50.0 + 100.0 * i, 1600.0, 50.0 + 100.0 * i, i + 1] for i in range(9)]
     for uavs in (1, 2):
         for setup in (8, 2):
-            out.append({"name": f"field-{uavs}uav-{setup}min", "family": "paper §5 field test", "rows": field_rows,
-                        "base": [-200.0, 450.0], "uavs": uavs, "operators": 1, "setup_s": setup * MINUTE,
-                        "battery_s": 30 * MINUTE, "speed_ms": SPEED, "quick": uavs == 2})
+            out.append({"name": f"field-{uavs}uav-{setup}min", "family": "paper §5 field test",
+                        "rows": field_rows, "base": [-200.0, 450.0], "uavs": uavs, "operators": 1,
+                        "setup_s": setup * MINUTE, "battery_s": 30 * MINUTE, "speed_ms": SPEED,
+                        "quick": uavs == 2})
     return out
 
 

@@ -39,8 +39,9 @@ def render_picture(result) -> None:
 
     area = QgsVectorLayer(f"{SAMPLE}|layername=field", "field", "ogr")
     area.loadNamedStyle(style_path("area"))
-    plan = [QgsVectorLayer(result[key], key, "ogr") for key in ("OUTPUT_WAYPOINTS", "OUTPUT_ROUTES", "OUTPUT_ROWS")]
-    render_layers(plan + [area], str(OUT / "plan.png"))
+    plan = [QgsVectorLayer(result[key], key, "ogr")
+            for key in ("OUTPUT_WAYPOINTS", "OUTPUT_ROUTES", "OUTPUT_ROWS")]
+    render_layers([*plan, area], str(OUT / "plan.png"))
 
 
 def print_plan(result) -> None:

@@ -2,7 +2,8 @@
 
 One .qml per output: routes (a dark casing under the UAV colour, with direction arrows), waypoints
 (numbered in flight order, the base as a large star), planned rows (thin, tinted by UAV), coverage rows
-(no UAV yet), and the survey area (a light fill, white outline). Categories cover launch orders 1..CATEGORIES; the palette repeats as `uav_color` does.
+(no UAV yet), and the survey area (a light fill, white outline). Categories cover launch orders
+1..CATEGORIES; the palette repeats as `uav_color` does.
 Run with the QGIS Python: ``.venv/bin/python scripts/make_styles.py``.
 """
 
@@ -41,7 +42,8 @@ MM = QgsUnitTypes.RenderMillimeters
 
 
 def line_symbol(*layers) -> QgsLineSymbol:
-    """A line symbol of ``layers``, bottom first (appended one by one: the list constructor crashes on 3.22)."""
+    """A line symbol of ``layers``, bottom first (appended one by one: the list constructor crashes
+    on 3.22)."""
     symbol = QgsLineSymbol()
     symbol.deleteSymbolLayer(0)
     for layer in layers:
@@ -72,7 +74,8 @@ def marker_symbol(layer) -> QgsMarkerSymbol:
 
 
 def categorized(symbol_for) -> QgsCategorizedSymbolRenderer:
-    categories = [QgsRendererCategory(k, symbol_for(uav_color(k)), f"UAV {k}") for k in range(1, CATEGORIES + 1)]
+    categories = [QgsRendererCategory(k, symbol_for(uav_color(k)), f"UAV {k}")
+                  for k in range(1, CATEGORIES + 1)]
     return QgsCategorizedSymbolRenderer("uav", categories)
 
 

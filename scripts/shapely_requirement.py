@@ -3,7 +3,8 @@
 ``python3 scripts/shapely_requirement.py spec GEOS`` prints the pip requirement of the shapely wheels
 that bundle GEOS's major.minor (exit 3 when no wheel series does); ``... check GEOS`` prints why the
 importable shapely is missing, too old or must not run beside QGIS's GEOS and exits 1, or exits 0
-when it may. GEOS is the version text QGIS reports (``Qgis.geosVersion()``). The table lives in ``plugin/dependencies.py``.
+when it may. GEOS is the version text QGIS reports (``Qgis.geosVersion()``). The table lives in
+``plugin/dependencies.py``.
 """
 
 import sys

@@ -44,8 +44,8 @@ class QgisProcess:
             self.env["PYTHONPATH"] = python_path
 
     def run(self, *args, timeout=300, check=True) -> subprocess.CompletedProcess:
-        done = subprocess.run([QGIS_PROCESS, *args], env=self.env, capture_output=True, text=True, timeout=timeout,
-                              check=False)
+        done = subprocess.run([QGIS_PROCESS, *args], env=self.env, capture_output=True, text=True,
+                              timeout=timeout, check=False)
         if check and done.returncode != 0:
             raise AssertionError(f"qgis_process {' '.join(args)} failed ({done.returncode}):\n{done.stdout}\n"
                                  f"{done.stderr}")

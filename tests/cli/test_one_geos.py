@@ -13,16 +13,16 @@ import pytest
 from conftest import QgisProcess, stage_copy, venv_site_packages
 
 PLAN = ["--SENSOR_WIDTH=6.17", "--FOCAL_LENGTH=5.0", "--ALTITUDE=120", "--SIDE_OVERLAP=30",
-        "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2", "--SETUP_TIME=4", "--MAX_FLIGHT_TIME=30",
-        "--TIME_LIMIT=5"]
+        "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2", "--SETUP_TIME=4",
+        "--MAX_FLIGHT_TIME=30", "--TIME_LIMIT=5"]
 KML = "{http://www.opengis.net/kml/2.2}"
 REPEATS = 20
 
 
 def plan_outputs(folder, tag: str) -> list[str]:
     """Every output of a planmission run, the KML included, as qgis_process arguments."""
-    layers = [f"--{key}={folder / f'{key.lower()}-{tag}.gpkg'}" for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS",
-                                                                          "OUTPUT_ROWS")]
+    layers = [f"--{key}={folder / f'{key.lower()}-{tag}.gpkg'}"
+              for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")]
     return [*layers, f"--OUTPUT_KML={folder / f'plan-{tag}.kml'}"]
 
 
@@ -44,11 +44,13 @@ def test_plans_that_write_kml_succeed_run_after_run(qgis_process, sample_field, 
     for run in range(REPEATS):
         done = qgis_process.run("--json", "run", "uavcoverage:planmission", f"--INPUT={sample_field}", *PLAN,
                                 *plan_outputs(tmp_path, str(run)), check=False)
-        assert done.returncode == 0, f"run {run + 1} of {REPEATS} failed:\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}"
+        assert done.returncode == 0, (f"run {run + 1} of {REPEATS} failed:\n{done.stdout[-2000:]}\n"
+                                      f"{done.stderr[-2000:]}")
         times.add(json.loads(done.stdout)["results"]["MISSION_TIME"])
         coordinates = [text for element in ET.parse(tmp_path / f"plan-{run}.kml").iter(f"{KML}coordinates")
                        for text in (element.text or "").split()]
-        assert coordinates and not [c for c in coordinates if "nan" in c.lower() or len(c.split(",")) not in (2, 3)]
+        assert coordinates
+        assert not [c for c in coordinates if "nan" in c.lower() or len(c.split(",")) not in (2, 3)]
     assert len(times) == 1, f"the same plan gave different mission times: {sorted(times)}"
 
 

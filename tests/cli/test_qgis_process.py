@@ -30,17 +30,18 @@ def test_help_lists_every_parameter_with_its_help(qgis_process):
 
 def test_coverage_rows_run_writes_the_expected_rows(qgis_process, sample_field, tmp_path):
     out = tmp_path / "rows.gpkg"
-    result = qgis_process.run_json("run", "uavcoverage:coveragerows", f"--INPUT={sample_field}", *PAPER_CAMERA,
-                                   f"--OUTPUT={out}")
+    result = qgis_process.run_json("run", "uavcoverage:coveragerows", f"--INPUT={sample_field}",
+                                   *PAPER_CAMERA, f"--OUTPUT={out}")
     assert result["results"]["ROW_COUNT"] == 9
     assert gpkg_count(out, "rows") == 9
 
 
 def test_plan_mission_run_writes_geopackages_and_valid_json(qgis_process, sample_field, tmp_path):
-    outputs = {key: tmp_path / f"{key.lower()}.gpkg" for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")}
-    done = qgis_process.run("--json", "run", "uavcoverage:planmission", f"--INPUT={sample_field}", *PAPER_CAMERA,
-                            "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2", "--SETUP_TIME=4",
-                            "--MAX_FLIGHT_TIME=30", "--TIME_LIMIT=20",
+    outputs = {key: tmp_path / f"{key.lower()}.gpkg"
+               for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")}
+    done = qgis_process.run("--json", "run", "uavcoverage:planmission", f"--INPUT={sample_field}",
+                            *PAPER_CAMERA, "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2",
+                            "--SETUP_TIME=4", "--MAX_FLIGHT_TIME=30", "--TIME_LIMIT=20",
                             *(f"--{key}={path}" for key, path in outputs.items()))
     result = json.loads(done.stdout)["results"]
     assert result["UAVS_USED"] in (1, 2)

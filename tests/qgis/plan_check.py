@@ -46,7 +46,8 @@ def check_plan_layers(routes, waypoints, rows, *, speed, setup_min, operators, b
         assert next(p["kind"] for p in points) == "base" == [p["kind"] for p in points][-1]
         assert len(points) == len(line)
         for point, vertex in zip(points, line):
-            assert (point.geometry().asPoint().x(), point.geometry().asPoint().y()) == pytest_approx(vertex, 1e-9)
+            xy = point.geometry().asPoint()
+            assert (xy.x(), xy.y()) == pytest_approx(vertex, 1e-9)
         inner = points[1:-1]
         for start, end in zip(inner[0::2], inner[1::2]):
             assert (start["kind"], end["kind"]) == ("row_start", "row_end")
@@ -55,7 +56,8 @@ def check_plan_layers(routes, waypoints, rows, *, speed, setup_min, operators, b
         assert route["rows"] == len(inner) // 2
         elapsed = 0.0
         for a, b in zip(points, points[1:]):
-            elapsed += ellipsoidal_length(waypoints, [a.geometry().asPoint(), b.geometry().asPoint()]) / speed / 60
+            leg_m = ellipsoidal_length(waypoints, [a.geometry().asPoint(), b.geometry().asPoint()])
+            elapsed += leg_m / speed / 60
             assert b["eta_min"] == pytest_approx(launch_min + elapsed, length_rel_tol)
     row_ids = sorted(f["row_id"] for f in rows.getFeatures())
     assert sorted(flown) == row_ids, "every row flown exactly once"

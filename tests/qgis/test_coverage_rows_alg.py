@@ -27,16 +27,19 @@ def memory_polygon(wkt: str, crs: str = "EPSG:32723") -> QgsVectorLayer:
 
 def test_sample_field_gives_nine_rows_along_its_long_side(provider, sample_field, tmp_path):
     out = str(tmp_path / "rows.gpkg")
-    result = processing.run("uavcoverage:coveragerows", {"INPUT": sample_field, **PAPER_CAMERA, "OUTPUT": out})
+    result = processing.run("uavcoverage:coveragerows",
+                            {"INPUT": sample_field, **PAPER_CAMERA, "OUTPUT": out})
     layer = QgsVectorLayer(out, "rows", "ogr")
     assert layer.isValid() and layer.crs().authid() == "EPSG:4326"
     assert result["ROW_COUNT"] == layer.featureCount() == 9
     assert result["FOOTPRINT_WIDTH"] == pytest.approx(120 * 6.17 / 5.0)
     assert result["ROW_SPACING"] == pytest.approx(result["MIN_WIDTH"] / 9)
     assert result["MIN_WIDTH"] == pytest.approx(900.0, abs=1.0)
-    assert result["SWEEP_ANGLE"] == pytest.approx(23.0, abs=0.5)  # the field's long side (scripts/make_sample.py)
+    # the field's long side (scripts/make_sample.py)
+    assert result["SWEEP_ANGLE"] == pytest.approx(23.0, abs=0.5)
 
-    to_utm = QgsCoordinateTransform(layer.crs(), QgsCoordinateReferenceSystem("EPSG:32723"), QgsProject.instance())
+    to_utm = QgsCoordinateTransform(layer.crs(), QgsCoordinateReferenceSystem("EPSG:32723"),
+                                    QgsProject.instance())
     for feature in layer.getFeatures():
         geom = QgsGeometry(feature.geometry())
         geom.transform(to_utm)
@@ -59,7 +62,8 @@ def test_given_sweep_angle_overrides_the_automatic_direction(provider):
         assert line[0].y() == pytest.approx(line[-1].y())
 
 
-@pytest.mark.parametrize("change, parameter", [({"ALTITUDE": 0}, "ALTITUDE"), ({"FOCAL_LENGTH": 0}, "FOCAL_LENGTH"),
+@pytest.mark.parametrize("change, parameter", [({"ALTITUDE": 0}, "ALTITUDE"),
+                                               ({"FOCAL_LENGTH": 0}, "FOCAL_LENGTH"),
                                                ({"SENSOR_WIDTH": 0}, "SENSOR_WIDTH"),
                                                ({"SIDE_OVERLAP": 100}, "SIDE_OVERLAP"),
                                                ({"SIDE_OVERLAP": -5}, "SIDE_OVERLAP")])
@@ -67,18 +71,20 @@ def test_bad_numbers_are_refused_naming_the_parameter(provider, change, paramete
     out = tmp_path / "rows.gpkg"
     layer = memory_polygon("POLYGON((0 0, 900 0, 900 1600, 0 1600, 0 0))")
     with pytest.raises(QgsProcessingException, match=parameter):
-        processing.run("uavcoverage:coveragerows", {"INPUT": layer, **PAPER_CAMERA, **change, "OUTPUT": str(out)})
+        processing.run("uavcoverage:coveragerows",
+                       {"INPUT": layer, **PAPER_CAMERA, **change, "OUTPUT": str(out)})
     assert not out.exists()
 
 
 def test_empty_layer_is_refused_in_words(provider):
     empty = QgsVectorLayer("Polygon?crs=EPSG:32723", "empty", "memory")
     with pytest.raises(QgsProcessingException, match="INPUT has no features"):
-        processing.run("uavcoverage:coveragerows", {"INPUT": empty, **PAPER_CAMERA, "OUTPUT": "TEMPORARY_OUTPUT"})
+        processing.run("uavcoverage:coveragerows",
+                       {"INPUT": empty, **PAPER_CAMERA, "OUTPUT": "TEMPORARY_OUTPUT"})
 
 
 def test_too_many_rows_stop_with_the_count(provider):
     layer = memory_polygon("POLYGON((0 0, 100000 0, 100000 100000, 0 100000, 0 0))")
-    with pytest.raises(QgsProcessingException, match="ALTITUDE|rows"):
+    with pytest.raises(QgsProcessingException, match=r"ALTITUDE|rows"):
         processing.run("uavcoverage:coveragerows", {"INPUT": layer, **PAPER_CAMERA, "ALTITUDE": 10,
                                                      "OUTPUT": "TEMPORARY_OUTPUT"})

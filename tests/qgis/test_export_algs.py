@@ -49,12 +49,14 @@ def wgs84_waypoints(waypoints):
     by_uav = {}
     for feature in sorted(waypoints.getFeatures(), key=lambda f: (f["uav"], f["seq"])):
         point = transform.transform(feature.geometry().asPoint())
-        by_uav.setdefault(feature["uav"], []).append((point.x(), point.y(), feature["alt_m"], feature["kind"]))
+        by_uav.setdefault(feature["uav"], []).append(
+            (point.x(), point.y(), feature["alt_m"], feature["kind"]))
     return by_uav
 
 
 def coordinates(element):
-    return [tuple(float(v) for v in token.split(",")) for token in element.findtext(f"{KML}coordinates").split()]
+    return [tuple(float(v) for v in token.split(","))
+            for token in element.findtext(f"{KML}coordinates").split()]
 
 
 @pytest.mark.parametrize("name", ["plan.kml", "plan.kmz"])
@@ -88,8 +90,8 @@ def test_kml_matches_the_layers_reprojected(utm_plan, tmp_path, name):
 
 def test_mission_files_follow_the_waypoints(utm_plan, tmp_path):
     _, routes, waypoints = open_plan(utm_plan)
-    result = processing.run("uavcoverage:exportmission", {"ROUTES": routes, "WAYPOINTS": waypoints, "FORMAT": 2,
-                                                          "OUTPUT_FOLDER": str(tmp_path)})
+    result = processing.run("uavcoverage:exportmission", {"ROUTES": routes, "WAYPOINTS": waypoints,
+                                                          "FORMAT": 2, "OUTPUT_FOLDER": str(tmp_path)})
     expected = wgs84_waypoints(waypoints)
     assert result["FILE_COUNT"] == 2 * len(expected)
     trigger = next(routes.getFeatures())["trigger_m"]

@@ -28,7 +28,8 @@ def base_text(layer) -> str:
 
 
 def layers(result, *keys):
-    return [QgsVectorLayer(result[key], key, "ogr") if isinstance(result[key], str) else result[key] for key in keys]
+    return [QgsVectorLayer(result[key], key, "ogr") if isinstance(result[key], str) else result[key]
+            for key in keys]
 
 
 @pytest.fixture(scope="module")
@@ -72,8 +73,9 @@ def test_schedule_follows_the_operators(sample_plan):
     for row in schedule.getFeatures():
         k = row["uav"]
         assert row["operator"] == (k - 1) % params["OPERATORS"] + 1
-        assert row["setup_start_min"] == pytest.approx(params["SETUP_TIME"] * (math.ceil(k / params["OPERATORS"]) - 1))
-        assert row["takeoff_min"] == pytest.approx(params["SETUP_TIME"] * math.ceil(k / params["OPERATORS"]))
+        batch = math.ceil(k / params["OPERATORS"])
+        assert row["setup_start_min"] == pytest.approx(params["SETUP_TIME"] * (batch - 1))
+        assert row["takeoff_min"] == pytest.approx(params["SETUP_TIME"] * batch)
         assert row["land_min"] == pytest.approx(landings[k])
 
 
@@ -95,8 +97,8 @@ def test_kml_written_in_the_same_run_matches_the_waypoints(sample_plan):
 
 
 def test_toolbox_loading_styles_the_layers(plugin, sample_field, sample_base_layer, qgis_new_project):
-    params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **CAMERA, **FLEET, "TIME_LIMIT": 10,
-              "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+    params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **CAMERA, **FLEET,
+              "TIME_LIMIT": 10, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
               "OUTPUT_ROWS": "TEMPORARY_OUTPUT", "OUTPUT_SCHEDULE": "TEMPORARY_OUTPUT"}
     processing.runAndLoadResults("uavcoverage:planmission", params)
     loaded = {layer.name(): layer for layer in QgsProject.instance().mapLayers().values()}
@@ -121,7 +123,8 @@ def small_square(size=300.0):
 def test_bad_fleet_input_is_refused_in_words(plugin, change, words, tmp_path):
     out = tmp_path / "routes.gpkg"
     params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, **change,
-              "OUTPUT_ROUTES": str(out), "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT", "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+              "OUTPUT_ROUTES": str(out), "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     with pytest.raises(QgsProcessingException, match=words):
         processing.run("uavcoverage:planmission", params)
     assert not out.exists()
@@ -140,7 +143,8 @@ def fleet_table(columns, rows):
 
 
 @pytest.mark.parametrize("table, words", [
-    (fleet_table([("name", "string"), ("speed_ms", "double"), ("max_flight_min", "double")], []), "FLEET is empty"),
+    (fleet_table([("name", "string"), ("speed_ms", "double"), ("max_flight_min", "double")], []),
+     "FLEET is empty"),
     (fleet_table([("name", "string"), ("speed_ms", "double")], [("A", 15.0)]), "max_flight_min"),
 ])
 def test_bad_fleet_table_is_refused_in_words(plugin, table, words):
@@ -169,9 +173,9 @@ def test_cancel_stops_the_solver_within_seconds(plugin):
 
     feedback = QgsProcessingFeedback()
     big = small_square(2500)
-    params = {"INPUT": big, "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "MAX_UAVS": 4, "MAX_FLIGHT_TIME": 60,
-              "TIME_LIMIT": 120, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
-              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    params = {"INPUT": big, "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "MAX_UAVS": 4,
+              "MAX_FLIGHT_TIME": 60, "TIME_LIMIT": 120, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT",
+              "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT", "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     timer = threading.Timer(2.0, feedback.cancel)
     started = time.monotonic()
     timer.start()

@@ -23,8 +23,8 @@ def test_bow_tie_is_repaired_and_said_so():
     assert len(notes) == 1 and "repaired" in notes[0] and "Self-intersection" in notes[0]
 
 
-@pytest.mark.parametrize("geometries", [[], [None], [Polygon()], [Point(0, 0)], [LineString([(0, 0), (1, 1)])],
-                                        [Polygon([(0, 0), (1, 1), (2, 2)])]])
+@pytest.mark.parametrize("geometries", [[], [None], [Polygon()], [Point(0, 0)],
+                                        [LineString([(0, 0), (1, 1)])], [Polygon([(0, 0), (1, 1), (2, 2)])]])
 def test_nothing_polygonal_is_refused_naming_input(geometries):
     with pytest.raises(PlanningError) as info:
         combine_areas(geometries)

@@ -93,7 +93,8 @@ SMALL = {
     "field strip, setup": (rectangle(4, 1600.0), (-200.0, 200.0), Fleet.uniform(2, 15.0, 1800.0, 1, 480.0)),
     "ragged, 3 UAVs": (ragged(4, 7), (500.0, -150.0), Fleet.uniform(3, 12.0, 1200.0, 2, 60.0)),
     "ragged, base inside": (ragged(5, 11), (700.0, 200.0), Fleet.uniform(2, 12.0, 3600.0, 1, 30.0)),
-    "mixed fleet": (ragged(4, 2), (-100.0, 0.0), Fleet((Uav("a", 20.0, 900.0), Uav("b", 10.0, 1500.0)), 1, 60.0)),
+    "mixed fleet": (ragged(4, 2), (-100.0, 0.0),
+                    Fleet((Uav("a", 20.0, 900.0), Uav("b", 10.0, 1500.0)), 1, 60.0)),
     "tight battery": (rectangle(4, 900.0), (-50.0, 100.0), Fleet.uniform(3, 10.0, 250.0, 3, 20.0)),
 }
 

@@ -69,7 +69,7 @@ def _width_over_angles(polygon, count=3600):
 
 def test_papers_field_nine_rows_100_m_apart_along_the_long_side():
     d = decompose(FIELD, PAPER_L, 0.3)
-    assert PAPER_L == pytest.approx(148.08)
+    assert pytest.approx(148.08) == PAPER_L
     # eq. 2: ceil(900 / (148.08 × 0.7)) = ceil(8.68) = 9; eq. 3: 900 / 9 = 100 m
     assert d.line_count == 9 and len(d.rows) == 9
     assert d.row_spacing == pytest.approx(100.0)

@@ -80,11 +80,16 @@ def test_the_wheel_table_holds_for_the_installed_wheel():
     assert spec == f"shapely>={major}.{minor},<{major}.{minor + 1}"
 
 
+def _read_off_shapely(node) -> bool:
+    """``shapely.<name>``: an attribute read straight off the module."""
+    return isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "shapely"
+
+
 def _shapely_names_used_by_the_core() -> set[str]:
     names = set()
     for path in (REPO / "plugin" / "core").rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "shapely":
+            if _read_off_shapely(node):
                 names.add(node.attr)
             elif isinstance(node, ast.ImportFrom) and node.module == "shapely":
                 names.update(alias.name for alias in node.names)
@@ -98,7 +103,8 @@ def test_the_core_needs_no_shapely_function_newer_than_the_oldest_geos():
     probe = ("import json, re, shapely\n"
              "needs = {}\n"
              "for name in dir(shapely):\n"
-             "    found = re.search(r'requires at least GEOS (\\d+)\\.(\\d+)', getattr(getattr(shapely, name), '__doc__', '') or '')\n"
+             "    doc = getattr(getattr(shapely, name), '__doc__', '') or ''\n"
+             "    found = re.search(r'requires at least GEOS (\\d+)\\.(\\d+)', doc)\n"
              "    if found: needs[name] = [int(found.group(1)), int(found.group(2))]\n"
              "print(json.dumps(needs))\n")
     done = subprocess.run([sys.executable, "-c", probe], env=dict(os.environ, SPHINX_DOC_BUILD="1"),
@@ -113,8 +119,9 @@ def test_the_core_needs_no_shapely_function_newer_than_the_oldest_geos():
 def test_every_shapely_function_the_core_calls_exists_in_this_shapely():
     for path in (REPO / "plugin" / "core").rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id == "shapely":
-                assert hasattr(shapely, node.attr), f"{path.name}: shapely.{node.attr} ({shapely.__version__})"
+            if _read_off_shapely(node):
+                assert hasattr(shapely, node.attr), (f"{path.name}: shapely.{node.attr} "
+                                                     f"({shapely.__version__})")
 
 
 @pytest.mark.parametrize(("python", "geos"), [("3.11", (3, 11)), ("3.13", (3, 13)), ("3.14", (3, 14))])

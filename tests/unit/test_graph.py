@@ -97,7 +97,7 @@ def _best_total_flight(times: np.ndarray, tours: int) -> float:
                     for p in part:
                         pair = (end_node(p), start_node(p)) if flips[p - 1] else (start_node(p), end_node(p))
                         nodes.extend(pair)
-                    total += path_time(times[0], nodes + [BASE_NODE])
+                    total += path_time(times[0], [*nodes, BASE_NODE])
                 best = min(best, total)
     return best
 

@@ -1,4 +1,5 @@
-"""The import paths the README documented before the restructure still work for one release, with a warning."""
+"""The import paths the README documented before the restructure still work for one release, with a
+warning."""
 import importlib
 import sys
 

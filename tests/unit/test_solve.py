@@ -240,8 +240,8 @@ def test_no_plan_within_the_time_limit_says_raise_time_limit(monkeypatch):
 
     monkeypatch.setattr(solve_module, "solve_paper_model", nothing_found)
     with pytest.raises(PlanningError) as caught:
-        plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(time_limit_s=7, formulation="paper"),
-                     times=example_times())
+        plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET,
+                     SolveOptions(time_limit_s=7, formulation="paper"), times=example_times())
     assert caught.value.parameter == "TIME_LIMIT"
     assert "7 s" in str(caught.value) and "raise TIME_LIMIT" in str(caught.value)
 

@@ -26,7 +26,8 @@ def test_catalogue_covers_every_string_and_translates_them():
     strings = set(_update_ts().source_strings())
     messages = {m.findtext("source"): m.find("translation") for m in ET.parse(TS).getroot().iter("message")}
     assert set(messages) == strings, "run `make translations` to refresh the catalogue"
-    untranslated = [s for s, t in messages.items() if t.get("type") == "unfinished" or not (t.text or "").strip()]
+    untranslated = [s for s, t in messages.items()
+                    if t.get("type") == "unfinished" or not (t.text or "").strip()]
     assert not untranslated, f"{len(untranslated)} untranslated, e.g. {untranslated[:3]}"
 
 
