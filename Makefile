@@ -9,8 +9,8 @@ NO_TESTS_OK := || test $$? -eq 5
 LRELEASE := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease /usr/lib/qt6/bin/lrelease) lrelease)
 VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 
-.PHONY: setup demo test test-unit test-qgis test-cli lint package translations changelog clean bench \
-	bench-quick
+.PHONY: setup demo test test-unit test-qgis test-cli test-matrix lint package translations changelog clean \
+	bench bench-quick
 
 setup:
 	@scripts/setup.sh
@@ -27,6 +27,11 @@ test: translations
 	$(PYTEST) -p no:qgis tests/unit $(NO_TESTS_OK)
 	$(PYTEST) tests/qgis $(NO_TESTS_OK)
 	$(PYTEST) -p no:qgis tests/cli $(NO_TESTS_OK)
+
+# `make test` again inside Debian 13 (QGIS 3.40) and sid (QGIS 3.44) chroots, built once with debootstrap
+# under /var/cache/uavcoverage (UAVCOVERAGE_CHROOTS); as root. SUITES="trixie" runs one.
+test-matrix:
+	scripts/test_matrix.sh $(SUITES)
 
 test-unit: setup
 	$(PYTEST) -p no:qgis tests/unit

@@ -408,8 +408,8 @@
       <translation>remova o shapely que o pip ou o qpip instalou, para que o QGIS use o que vem com o seu instalador</translation>
     </message>
     <message>
-      <source>This algorithm needs Python packages that QGIS cannot import: {reasons}. Install them with the qpip plugin (Plugins &gt; Manage and Install Plugins &gt; qpip, then restart QGIS), or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs} "numpy&lt;2"</source>
-      <translation>Este algoritmo precisa de pacotes Python que o QGIS não consegue importar: {reasons}. Instale-os com o complemento qpip (Complementos &gt; Gerenciar e Instalar Complementos &gt; qpip; depois reinicie o QGIS) ou, em um terminal, com o Python que executa o QGIS: python3 -m pip install --user {specs} "numpy&lt;2"</translation>
+      <source>This algorithm needs Python packages that QGIS cannot import: {reasons}. Install them with the qpip plugin (Plugins &gt; Manage and Install Plugins &gt; qpip, then restart QGIS), or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs}</source>
+      <translation>Este algoritmo precisa de pacotes Python que o QGIS não consegue importar: {reasons}. Instale-os com o complemento qpip (Complementos &gt; Gerenciar e Instalar Complementos &gt; qpip; depois reinicie o QGIS) ou, em um terminal, com o Python que executa o QGIS: python3 -m pip install --user {specs}</translation>
     </message>
     <message>
       <source>shapely {shapely_version} ({location}) is built on GEOS {shapely_geos}, but QGIS runs on GEOS {qgis_geos}; two GEOS in one process corrupt geometries. To fix it, {fix}, then restart QGIS.</source>

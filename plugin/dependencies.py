@@ -9,9 +9,21 @@ import os
 import re
 import sys
 from dataclasses import dataclass
-from importlib import import_module
+from importlib import import_module, metadata
 
 from .core.i18n import tr
+
+
+def installed_version(module_name: str, module) -> str:
+    """The version of the installed distribution of ``module_name``, else the module's ``__version__``.
+
+    Debian's python3-shapely 2.2 reports ``__version__`` "0+unknown" (built without its git tags);
+    its installed metadata says 2.2.0.
+    """
+    try:
+        return metadata.version(module_name)
+    except metadata.PackageNotFoundError:
+        return str(getattr(module, "__version__", "0"))
 
 
 @dataclass(frozen=True)
@@ -24,9 +36,9 @@ class Requirement:
         """None when importable (and new enough), else the reason in words."""
         try:
             mod = import_module(self.module)
-        except Exception as exc:  # noqa: BLE001 (ImportError, or a broken install raising anything)
+        except Exception as exc:  # ImportError, or a broken install raising anything
             return tr("{module} is not installed ({reason})").format(module=self.module, reason=str(exc))
-        version = str(getattr(mod, "__version__", "0"))
+        version = installed_version(self.module, mod)
         major = int(version.split(".")[0]) if version.split(".")[0].isdigit() else 0
         if major < self.min_major:
             return tr("{module} {version} is too old; {spec} is needed").format(
@@ -35,11 +47,16 @@ class Requirement:
 
 
 OLDEST_GEOS = (3, 10)
-"""The oldest GEOS the core runs on (Ubuntu 22.04's); core code calls no shapely function that needs a newer one."""
+"""The oldest GEOS the core runs on (Ubuntu 22.04's); core code calls no shapely function that needs a
+newer one."""
 
 # The GEOS that each series of shapely's PyPI wheels bundles, read off the wheels themselves
 # (2.0.7 → 3.11.4, 2.1.2 → 3.13.1, 2.2.0 → 3.14.1). No wheel bundles GEOS 3.10 or 3.12.
-WHEEL_SERIES_FOR_GEOS = {(3, 11): "shapely>=2.0,<2.1", (3, 13): "shapely>=2.1,<2.2", (3, 14): "shapely>=2.2,<2.3"}
+WHEEL_SERIES_FOR_GEOS = {
+    (3, 11): "shapely>=2.0,<2.1",
+    (3, 13): "shapely>=2.1,<2.2",
+    (3, 14): "shapely>=2.2,<2.3",
+}
 
 
 def geos_series(version: str) -> tuple[int, int] | None:
@@ -65,30 +82,44 @@ def missing_message(requirements, qgis_geos_version: str = "") -> str | None:
     if not gaps:
         return None
     matching_shapely = WHEEL_SERIES_FOR_GEOS.get(geos_series(qgis_geos_version))
-    specs = " ".join(f'"{matching_shapely if req.module == "shapely" and matching_shapely else req.pip_spec}"'
-                     for req, _ in gaps)
+    specs = [matching_shapely if req.module == "shapely" and matching_shapely else req.pip_spec
+             for req, _ in gaps]
+    if _numpy_major() == 1:
+        specs.append("numpy<2")  # keep pip from upgrading the numpy the system GDAL is built against
+    specs_text = " ".join(f'"{spec}"' for spec in specs)
     reasons = "; ".join(why for _, why in gaps)
     return tr(
         "This algorithm needs Python packages that QGIS cannot import: {reasons}. "
         "Install them with the qpip plugin (Plugins > Manage and Install Plugins > qpip, then restart QGIS), "
-        "or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs} \"numpy<2\""
-    ).format(reasons=reasons, specs=specs)
+        "or in a terminal with the Python that runs QGIS: python3 -m pip install --user {specs}"
+    ).format(reasons=reasons, specs=specs_text)
+
+
+def _numpy_major() -> int | None:
+    """The major version of the numpy QGIS's Python has, or None without numpy."""
+    try:
+        return int(installed_version("numpy", import_module("numpy")).split(".")[0])
+    except (ImportError, ValueError):
+        return None
 
 
 def shapely_fix(qgis_geos: tuple[int, int], platform: str = sys.platform) -> str:
     """The command (in words) that gives shapely the GEOS series QGIS runs on, for ``platform``."""
     if platform.startswith("win"):
-        return tr("install shapely from the OSGeo4W installer (package python3-shapely) and remove the shapely "
-                  "that pip or qpip installed")
+        return tr("install shapely from the OSGeo4W installer (package python3-shapely) and remove the "
+                  "shapely that pip or qpip installed")
     if platform == "darwin":
-        return tr("remove the shapely that pip or qpip installed, so that QGIS uses the one its installer ships")
+        return tr("remove the shapely that pip or qpip installed, so that QGIS uses the one its installer "
+                  "ships")
     series = WHEEL_SERIES_FOR_GEOS.get(qgis_geos)
     if series:
         return tr("install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu "
-                  "24.04 and later: apt install python3-shapely), or the wheels that bundle GEOS {geos}: python3 -m pip install --user \"{spec}\"").format(
+                  "24.04 and later: apt install python3-shapely), or the wheels that bundle GEOS {geos}: "
+                  "python3 -m pip install --user \"{spec}\"").format(
             geos="{}.{}".format(*qgis_geos), spec=series)
     return tr("install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 "
-              "and later: apt install python3-shapely), or build shapely on the system GEOS: python3 -m pip install --user --no-binary shapely "
+              "and later: apt install python3-shapely), or build shapely on the system GEOS: "
+              "python3 -m pip install --user --no-binary shapely "
               "\"shapely>=2,<3\" (needs the GEOS development files, e.g. libgeos-dev)")
 
 
@@ -102,7 +133,7 @@ def geos_mismatch_message(qgis_geos_version: str, platform: str = sys.platform) 
     """
     try:
         shapely = import_module("shapely")
-    except Exception:  # noqa: BLE001 (the missing-package check reports it)
+    except Exception:  # the missing-package check reports it
         return None
     qgis_geos = geos_series(qgis_geos_version)
     ours = tuple(getattr(shapely, "geos_version", ())[:2])
@@ -111,7 +142,8 @@ def geos_mismatch_message(qgis_geos_version: str, platform: str = sys.platform) 
     return tr(
         "shapely {shapely_version} ({location}) is built on GEOS {shapely_geos}, but QGIS runs on GEOS "
         "{qgis_geos}; two GEOS in one process corrupt geometries. To fix it, {fix}, then restart QGIS."
-    ).format(shapely_version=getattr(shapely, "__version__", "?"), location=os.path.dirname(getattr(shapely, "__file__", "") or "?"),
+    ).format(shapely_version=getattr(shapely, "__version__", "?"),
+             location=os.path.dirname(getattr(shapely, "__file__", "") or "?"),
              shapely_geos=".".join(str(part) for part in ours), qgis_geos="{}.{}".format(*qgis_geos),
              fix=shapely_fix(qgis_geos, platform))
 

@@ -24,12 +24,26 @@ def add_qpip_dependency_folder() -> None:
         sys.path.append(folder)
 
 
-def translation_file(locale: str) -> str | None:
-    """The compiled translation for ``locale`` (``pt_BR``, falling back to ``pt``), if shipped."""
-    for name in (locale, locale.split("_")[0]):
-        path = os.path.join(PLUGIN_DIR, "i18n", f"uavcoverage_{name}.qm")
-        if name and os.path.isfile(path):
-            return path
+def translation_file(locale: str, folder: str = os.path.join(PLUGIN_DIR, "i18n")) -> str | None:
+    """The compiled translation shipped in ``folder`` for ``locale``, if any.
+
+    ``locale`` is what QGIS reports: ``pt_BR`` when the user chose it in QGIS's settings, but only the
+    language (``pt``) when QGIS follows a system locale such as ``pt_BR.UTF-8``; encodings and
+    modifiers (``.UTF-8``, ``@euro``) are dropped. The exact locale first, then its language alone
+    (``pt_BR`` → ``pt``), then any region of that language (``pt`` → ``pt_BR``).
+    """
+    wanted = locale.split(".")[0].split("@")[0].replace("-", "_")
+    language = wanted.split("_")[0]
+    if not language:
+        return None
+    prefix, suffix = "uavcoverage_", ".qm"
+    shipped = sorted(name[len(prefix):-len(suffix)]
+                     for name in (os.listdir(folder) if os.path.isdir(folder) else [])
+                     if name.startswith(prefix) and name.endswith(suffix))
+    same_language = [name for name in shipped if name.split("_")[0] == language]
+    for name in (wanted, language, *same_language):
+        if name in shipped:
+            return os.path.join(folder, f"{prefix}{name}{suffix}")
     return None
 
 

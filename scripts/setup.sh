@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Idempotent set-up for `make demo` / `make test` on Debian 12:
+# Idempotent set-up for `make demo` / `make test` on Debian 12, 13 and sid:
 #   1. QGIS from Debian's packages when /usr/bin/python3 cannot import qgis.core (as root; else say what to install);
 #   2. .venv built from the QGIS Python with --system-site-packages;
 #   3. the pinned Python dependencies (numpy kept below 2 for the system GDAL);
@@ -40,6 +40,13 @@ fi
 if [ ! -f "$stamp" ] || [ requirements-dev.txt -nt "$stamp" ]; then
     .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements-dev.txt
     touch "$stamp"
+fi
+
+# PROJ data for Debian's pyproj (Debian 13 and later): it looks under sys.prefix, which in a venv is the
+# venv. Point it at the system's data, for this venv only, when it finds none (a pip wheel carries its own).
+if ! .venv/bin/python -c "import pyproj.datadir as d; d.get_data_dir()" >/dev/null 2>&1 && [ -f /usr/share/proj/proj.db ]; then
+    site=$(.venv/bin/python -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+    echo "import os; os.environ.setdefault('PROJ_DATA', '/usr/share/proj')" > "$site/uavcoverage-proj-data.pth"
 fi
 
 # One GEOS in the process: QGIS loads its GEOS into the global symbol scope, so shapely must be built on

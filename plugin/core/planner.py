@@ -24,10 +24,8 @@ the fleet table unused while a later one flies, the later one simply launches ea
 """
 from __future__ import annotations
 
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
-from itertools import pairwise
 from math import ceil, hypot
 
 import numpy as np
@@ -36,6 +34,7 @@ from .choices import BALANCING, FORMULATIONS
 from .errors import InfeasibleMission, PlanningError, SolveCancelled
 from .geometry.rows import Point, Row
 from .i18n import tr
+from .iterate import pairwise
 from .mission.fleet import Fleet
 from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
 from .mission.validate import validate_plan
@@ -135,7 +134,8 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
 
 
 def _round_time(budget: Deadline, fraction: float) -> float:
-    """Seconds for one balancing round: ``fraction`` of the time left, never less than :data:`.budget.MIN_ROUND_S`."""
+    """Seconds for one balancing round: ``fraction`` of the time left, never less than
+    :data:`.budget.MIN_ROUND_S`."""
     return max(budget.share_of_rest(fraction), MIN_ROUND_S)
 
 
@@ -203,7 +203,7 @@ def _raise_if_canceled(progress: Progress) -> None:
 class _Problem:
     """The mission's full travel times and setup delays, solved on subsets of UAVs and rows."""
 
-    def __init__(self, times: np.ndarray, fleet: Fleet, options: SolveOptions, progress: Progress,
+    def __init__(self, times: np.ndarray, fleet: Fleet, options: SolveOptions, progress: _Monotone,
                  budget: Deadline):
         self.times = times
         self.delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
@@ -266,8 +266,8 @@ class _Problem:
         """Explain a first round that found no plan: a proven infeasibility or the time limit."""
         uav_count = self.options.uav_count
         if result.status == INFEASIBLE and uav_count is not None:
-            raise InfeasibleMission(f"No plan with exactly {uav_count} UAVs (SolveOptions.uav_count) flies every "
-                                    "row within the batteries.")
+            raise InfeasibleMission(f"No plan with exactly {uav_count} UAVs (SolveOptions.uav_count) "
+                                    "flies every row within the batteries.")
         if result.status == INFEASIBLE:
             raise InfeasibleMission(
                 tr("No plan flies every row within the batteries ({battery} min of flight at most): raise "
@@ -302,8 +302,10 @@ class _Problem:
                 break
             if len(slots) == 1:
                 share = 1.0
+            elif first is None:
+                share = FIRST_ROUND_SHARE
             else:
-                share = FIRST_ROUND_SHARE if first is None else LATER_ROUND_SHARE
+                share = LATER_ROUND_SHARE
             result = self.solve_round(slots, positions, uav_count, _round_time(self.budget, share),
                                       start=previous if first is not None else None)
             tours = self.launched(result)
@@ -381,7 +383,8 @@ def _build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndar
             setup_delay_s=delay, flight_time_s=path_time(times[slot], tour), length_m=length,
             rows=tuple(visits), waypoints=tuple(waypoints)))
     mission = max(route.land_s for route in routes)
-    return MissionPlan(base, tuple(routes), status, None if lower_bound_s is None else min(lower_bound_s, mission))
+    return MissionPlan(base, tuple(routes), status,
+                       None if lower_bound_s is None else min(lower_bound_s, mission))
 
 
 def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], fleet: Fleet,
@@ -393,6 +396,7 @@ def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], flee
     def node(waypoint: Waypoint) -> int:
         if waypoint.kind == BASE:
             return BASE_NODE
+        assert waypoint.row_id is not None  # _build_plan names the row of every row waypoint
         position = position_of[waypoint.row_id]
         return start_node(position) if waypoint.xy == rows[position - 1].start else end_node(position)
 

@@ -89,7 +89,8 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         return "<br>".join(lines)
 
     def refusal(self) -> str | None:
-        """Why this algorithm cannot run in this QGIS (a missing package, or shapely on another GEOS), or None."""
+        """Why this algorithm cannot run in this QGIS (a missing package, or shapely on another GEOS),
+        or None."""
         return refusal_message(self.requirements, Qgis.geosVersion())
 
     def canExecute(self):
@@ -99,7 +100,8 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     def checkParameterValues(self, parameters, context):
         """Out-of-range numbers get a message naming the parameter and the allowed range."""
         for param in self.parameterDefinitions():
-            if not isinstance(param, QgsProcessingParameterNumber) or parameters.get(param.name()) in (None, ""):
+            if (not isinstance(param, QgsProcessingParameterNumber)
+                    or parameters.get(param.name()) in (None, "")):
                 continue
             try:
                 value = float(parameters[param.name()])

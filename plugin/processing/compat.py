@@ -23,7 +23,8 @@ def _first(*getters):
     raise AttributeError("no compatible QGIS API found")
 
 
-SOURCE_POLYGON = _first(lambda: Qgis.ProcessingSourceType.VectorPolygon, lambda: QgsProcessing.TypeVectorPolygon)
+SOURCE_POLYGON = _first(lambda: Qgis.ProcessingSourceType.VectorPolygon,
+                        lambda: QgsProcessing.TypeVectorPolygon)
 SOURCE_LINE = _first(lambda: Qgis.ProcessingSourceType.VectorLine, lambda: QgsProcessing.TypeVectorLine)
 SOURCE_POINT = _first(lambda: Qgis.ProcessingSourceType.VectorPoint, lambda: QgsProcessing.TypeVectorPoint)
 SOURCE_TABLE = _first(lambda: Qgis.ProcessingSourceType.Vector, lambda: QgsProcessing.TypeVector)

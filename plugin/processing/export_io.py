@@ -14,12 +14,14 @@ from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
 
 def _require_fields(source, spec, parameter: str) -> None:
     if source is None:
-        raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter), parameter)
+        raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter),
+                            parameter)
     present = set(source.fields().names())
     absent = [name for name, _ in spec if name not in present]
     if absent:
-        raise PlanningError(tr("{parameter} lacks the field(s) {fields}: give the layer that 'Plan multi-UAV "
-                               "coverage mission' wrote.").format(parameter=parameter, fields=", ".join(absent)),
+        raise PlanningError(tr("{parameter} lacks the field(s) {fields}: give the layer that "
+                               "'Plan multi-UAV coverage mission' wrote.").format(parameter=parameter,
+                                                                                  fields=", ".join(absent)),
                             parameter)
 
 
@@ -82,7 +84,8 @@ def mission_from_layers(routes, waypoints, context, title: str, area=None) -> Ex
                                    float(feature["launch_min"]), float(feature["land_min"]),
                                    float(feature["flight_min"]), float(feature["battery_pct"]),
                                    float(feature["length_m"])))
-        if has_trigger and feature["trigger_m"] not in (None, "") and feature["trigger_m"] == feature["trigger_m"]:
+        if (has_trigger and feature["trigger_m"] not in (None, "")
+                and feature["trigger_m"] == feature["trigger_m"]):
             triggers.add(float(feature["trigger_m"]))
         if float(feature["flight_min"]) > 0:
             speeds.add(round(float(feature["length_m"]) / (60.0 * float(feature["flight_min"])), 6))

@@ -21,7 +21,7 @@ ROUTE_FIELDS = (("uav", INT), ("name", STRING), ("setup_min", DOUBLE), ("launch_
                 ("battery_pct", DOUBLE), ("trigger_m", DOUBLE))
 WAYPOINT_FIELDS = (("uav", INT), ("seq", INT), ("kind", STRING), ("row_id", INT), ("alt_m", DOUBLE),
                    ("eta_min", DOUBLE))
-PLANNED_ROW_FIELDS = ROW_FIELDS + (("uav", INT), ("visit", INT), ("direction", STRING))
+PLANNED_ROW_FIELDS = (*ROW_FIELDS, ("uav", INT), ("visit", INT), ("direction", STRING))
 SCHEDULE_FIELDS = (("uav", INT), ("name", STRING), ("operator", INT), ("setup_start_min", DOUBLE),
-                   ("takeoff_min", DOUBLE), ("land_min", DOUBLE), ("flight_min", DOUBLE), ("battery_pct", DOUBLE),
-                   ("rows", INT))
+                   ("takeoff_min", DOUBLE), ("land_min", DOUBLE), ("flight_min", DOUBLE),
+                   ("battery_pct", DOUBLE), ("rows", INT))

@@ -21,7 +21,8 @@ def to_shapely(geometry: QgsGeometry):
 def source_geometries(source, parameter: str, feedback=None) -> list:
     """Shapely geometries of every feature of ``source`` (a QgsProcessingFeatureSource)."""
     if source is None:
-        raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter), parameter)
+        raise PlanningError(tr("{parameter}: the layer could not be opened.").format(parameter=parameter),
+                            parameter)
     request = QgsFeatureRequest().setNoAttributes()
     geometries = []
     for feature in source.getFeatures(request):

@@ -40,34 +40,37 @@ class RowSettings:
 def add_row_parameters(alg) -> None:
     """Declare INPUT, the camera, ALTITUDE, overlaps, SWEEP_ANGLE, AREA_MODE and MAX_ROWS on ``alg``."""
     alg.add(QgsProcessingParameterFeatureSource("INPUT", tr("Area to cover"), [SOURCE_POLYGON]),
-            tr("Polygon layer of the area. Several polygons, multi-part polygons and holes are covered together "
-               "in one plan. Any CRS: the geometry is worked in a local metric CRS (the layer's own when it is "
-               "projected in metres with under 1 % scale error there, else the UTM zone of the area's centre) and "
-               "written back in the layer's CRS."))
+            tr("Polygon layer of the area. Several polygons, multi-part polygons and holes are covered "
+               "together in one plan. Any CRS: the geometry is worked in a local metric CRS (the layer's own "
+               "when it is projected in metres with under 1 % scale error there, else the UTM zone of the "
+               "area's centre) and written back in the layer's CRS."))
     alg.add(QgsProcessingParameterNumber("SENSOR_WIDTH", tr("Sensor width (mm)"), NUMBER_DOUBLE, 6.17,
                                          minValue=0.0),
             tr("Width l of the camera's image sensor across the flight direction, in millimetres (eq. 1)."))
-    alg.add(QgsProcessingParameterNumber("FOCAL_LENGTH", tr("Focal length (mm)"), NUMBER_DOUBLE, 5.0, minValue=0.0),
-            tr("Focal length f of the lens, in millimetres (the real one, not the 35 mm equivalent)."))
-    alg.add(QgsProcessingParameterNumber("ALTITUDE", tr("Flight altitude above ground (m)"), NUMBER_DOUBLE, 120.0,
+    alg.add(QgsProcessingParameterNumber("FOCAL_LENGTH", tr("Focal length (mm)"), NUMBER_DOUBLE, 5.0,
                                          minValue=0.0),
-            tr("Flying height H above the ground, in metres. The footprint across track is L = H·l/f (eq. 1)."))
+            tr("Focal length f of the lens, in millimetres (the real one, not the 35 mm equivalent)."))
+    alg.add(QgsProcessingParameterNumber("ALTITUDE", tr("Flight altitude above ground (m)"), NUMBER_DOUBLE,
+                                         120.0, minValue=0.0),
+            tr("Flying height H above the ground, in metres. The footprint across track is "
+               "L = H·l/f (eq. 1)."))
     alg.add(QgsProcessingParameterNumber("SIDE_OVERLAP", tr("Side overlap (%)"), NUMBER_DOUBLE, 30.0,
                                          minValue=0.0, maxValue=99.9),
             tr("Overlap s between the images of neighbouring rows, in percent, from 0 to less than 100 "
                "(eq. 2: rows are at most L·(1 − s) apart)."))
     alg.add(QgsProcessingParameterNumber("SWEEP_ANGLE", tr("Row direction (degrees clockwise from north)"),
                                          NUMBER_DOUBLE, None, optional=True, minValue=-360.0, maxValue=360.0),
-            tr("Direction the rows are flown, in degrees clockwise from grid north. Leave empty for the automatic "
-               "choice: rows perpendicular to the area's smallest width, the fewest rows and turns (§3.1). Set it "
-               "to fly into the wind or along crop rows."))
+            tr("Direction the rows are flown, in degrees clockwise from grid north. Leave empty for the "
+               "automatic choice: rows perpendicular to the area's smallest width, the fewest rows and turns "
+               "(§3.1). Set it to fly into the wind or along crop rows."))
     alg.add(QgsProcessingParameterEnum("AREA_MODE", tr("Area mode"), area_mode_labels(), defaultValue=0),
-            tr("Exact: each sweep line is clipped to the real area, so concave areas and holes give split rows "
-               "that never leave the area. Convex hull: the paper's method, a non-convex area is flown as its hull."))
+            tr("Exact: each sweep line is clipped to the real area, so concave areas and holes give split "
+               "rows that never leave the area. Convex hull: the paper's method, a non-convex area is flown "
+               "as its hull."))
     alg.add(QgsProcessingParameterNumber("SENSOR_HEIGHT", tr("Sensor height (mm)"), NUMBER_DOUBLE, None,
                                          optional=True, minValue=0.0),
-            tr("Height of the image sensor along the flight direction, in millimetres. With it the plan knows the "
-               "along-track footprint, the photo spacing and the photo count."), advanced=True)
+            tr("Height of the image sensor along the flight direction, in millimetres. With it the plan "
+               "knows the along-track footprint, the photo spacing and the photo count."), advanced=True)
     alg.add(QgsProcessingParameterNumber("IMAGE_WIDTH", tr("Image width (px)"), NUMBER_INTEGER, None,
                                          optional=True, minValue=1),
             tr("Image width in pixels across track; with it the ground sample distance (GSD) is reported."),
@@ -75,7 +78,8 @@ def add_row_parameters(alg) -> None:
     alg.add(QgsProcessingParameterNumber("FRONT_OVERLAP", tr("Front overlap (%)"), NUMBER_DOUBLE, 70.0,
                                          minValue=0.0, maxValue=99.9),
             tr("Overlap between consecutive photos along a row, in percent; sets the camera trigger distance "
-               "(along-track footprint × (1 − front overlap)) when the sensor height is known."), advanced=True)
+               "(along-track footprint × (1 − front overlap)) when the sensor height is known."),
+            advanced=True)
     alg.add(QgsProcessingParameterNumber("MAX_ROWS", tr("Maximum number of rows"), NUMBER_INTEGER, 2000,
                                          minValue=1),
             tr("Safety limit: an area, altitude and overlap that would make more rows than this stop with a "
@@ -144,12 +148,12 @@ def compute_rows(alg, parameters, context, feedback) -> tuple[RowSettings, AreaR
     area, notes = engine.area.combine_areas(source_geometries(source, "INPUT", feedback))
     frame = engine.crs.local_frame_for(area, crs_text(source.sourceCrs()))
     area_local = frame.to_local(area)
-    decomposition = engine.decomposition.decompose(area_local, footprint_width(settings.camera, settings.altitude_m),
-                              settings.side_overlap, settings.row_heading_deg, settings.area_mode,
-                              settings.max_rows)
+    decomposition = engine.decomposition.decompose(
+        area_local, footprint_width(settings.camera, settings.altitude_m), settings.side_overlap,
+        settings.row_heading_deg, settings.area_mode, settings.max_rows)
     notes = notes + tuple(decomposition.notes)
     for note in notes:
         feedback.pushWarning(note)
     spacing = trigger_spacing(settings.camera, settings.altitude_m, settings.front_overlap)
-    return settings, AreaRows(source.sourceName(), source.sourceCrs(), frame, area_local, decomposition, notes,
-                              spacing)
+    return settings, AreaRows(source.sourceName(), source.sourceCrs(), frame, area_local, decomposition,
+                              notes, spacing)

@@ -14,7 +14,8 @@ PURE_MODULES = (
     "units", "choices", "errors", "i18n", "progress",
     "geometry.area", "geometry.crs", "geometry.camera", "geometry.rows", "geometry.decomposition",
     "mission.fleet", "mission.plan", "mission.validate",
-    "routing.instance", "routing.budget", "routing.graph", "routing.bounds", "routing.held_karp", "routing.heuristic",
+    "iterate", "routing.instance", "routing.budget", "routing.graph", "routing.bounds", "routing.held_karp",
+    "routing.heuristic",
     "export", "export.from_plan", "export.palette",
 )
 """Core modules that neither build nor solve a PuLP model, so must import without pulp."""
@@ -31,7 +32,8 @@ def _imported_modules(path: Path) -> set[str]:
 
 
 def test_the_core_never_imports_qgis():
-    offenders = [str(path.relative_to(REPO)) for path in CORE.rglob("*.py") if "qgis" in _imported_modules(path)]
+    offenders = [str(path.relative_to(REPO)) for path in CORE.rglob("*.py")
+                 if "qgis" in _imported_modules(path)]
     assert not offenders
 
 

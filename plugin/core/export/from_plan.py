@@ -9,14 +9,15 @@ from collections.abc import Callable
 
 from shapely.geometry.base import BaseGeometry
 
+from ..geometry.rows import Point
 from ..mission.plan import MissionPlan
 from .palette import uav_color
-from .records import ExportMission, ExportRoute, ExportWaypoint
+from .records import ExportMission, ExportRoute, ExportWaypoint, LonLat
 
 MINUTE = 60.0
 
 
-def area_rings(area: BaseGeometry, to_wgs84: Callable) -> tuple:
+def area_rings(area: BaseGeometry, to_wgs84: Callable[[Point], LonLat]) -> tuple:
     """Outer ring and holes of the area's largest polygon, in lon/lat (the KML outline)."""
     polygons = getattr(area, "geoms", [area])
     largest = max(polygons, key=lambda polygon: polygon.area)
@@ -24,16 +25,18 @@ def area_rings(area: BaseGeometry, to_wgs84: Callable) -> tuple:
     return tuple(tuple(to_wgs84(xy) for xy in ring.coords) for ring in rings)
 
 
-def mission_from_plan(plan: MissionPlan, to_wgs84: Callable, altitude_m: float, title: str,
-                      area: BaseGeometry | None = None, trigger_distance_m: float | None = None) -> ExportMission:
+def mission_from_plan(plan: MissionPlan, to_wgs84: Callable[[Point], LonLat], altitude_m: float, title: str,
+                      area: BaseGeometry | None = None,
+                      trigger_distance_m: float | None = None) -> ExportMission:
     routes = []
     for route in plan.routes:
         waypoints = tuple(
             ExportWaypoint(seq, *to_wgs84(wp.xy), altitude_m, wp.kind, wp.row_id, wp.eta_s / MINUTE)
             for seq, wp in enumerate(route.waypoints, start=1))
-        routes.append(ExportRoute(route.launch_order, route.uav.name, uav_color(route.launch_order), waypoints,
-                                  route.launch_s / MINUTE, route.land_s / MINUTE, route.flight_time_s / MINUTE,
-                                  100.0 * route.battery_fraction, route.length_m))
+        routes.append(ExportRoute(route.launch_order, route.uav.name, uav_color(route.launch_order),
+                                  waypoints, route.launch_s / MINUTE, route.land_s / MINUTE,
+                                  route.flight_time_s / MINUTE, 100.0 * route.battery_fraction,
+                                  route.length_m))
     speeds = {route.uav.speed_ms for route in plan.routes}
     return ExportMission(title=title, base=to_wgs84(plan.base), routes=tuple(routes),
                          area_rings=area_rings(area, to_wgs84) if area is not None else (),

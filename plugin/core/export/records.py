@@ -104,7 +104,9 @@ class ExportRoute:
     @property
     def row_ids(self) -> tuple[int, ...]:
         """The rows in the order this UAV flies them."""
-        return tuple(waypoint.row_id for waypoint in self.waypoints if waypoint.kind == ROW_START)
+        # A row_start always names its row (__post_init__); the `is not None` tells mypy so.
+        return tuple(waypoint.row_id for waypoint in self.waypoints
+                     if waypoint.kind == ROW_START and waypoint.row_id is not None)
 
     @property
     def altitude_m(self) -> float:
@@ -166,7 +168,7 @@ def _cannot_write(target: Path, error: OSError) -> PlanningError:
            "write to.").format(path=target, reason=error.strerror or error), OUTPUT_PARAMETER)
 
 
-def write_atomically(path: str | os.PathLike, write: Callable[[BinaryIO], None]) -> None:
+def write_atomically(path: str | os.PathLike, write: Callable[[BinaryIO], object]) -> None:
     """Let ``write`` fill a new temporary file beside ``path``, then move it over ``path`` in one step.
 
     A failure at any point removes the temporary file, so ``path`` is either the complete new file or

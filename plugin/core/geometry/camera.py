@@ -16,7 +16,8 @@ from ..i18n import tr
 
 
 def _is_positive(value) -> bool:
-    return isinstance(value, Real) and isfinite(value) and value > 0
+    # `not value <= 0` for `value > 0`: typeshed's numbers.Real declares < and <= but not >.
+    return isinstance(value, Real) and isfinite(value) and not value <= 0
 
 
 @dataclass(frozen=True)

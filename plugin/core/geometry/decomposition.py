@@ -21,9 +21,9 @@ import numpy as np
 import shapely
 from shapely.geometry.base import BaseGeometry
 
+from ..choices import AREA_MODES
 from ..errors import PlanningError
 from ..i18n import tr
-from ..choices import AREA_MODES
 from .area import polygonal_part
 from .camera import check_overlap
 from .rows import Decomposition, Row

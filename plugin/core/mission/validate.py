@@ -10,11 +10,11 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from itertools import pairwise
 from math import ceil, hypot
 
 from ..geometry.rows import Point, Row
 from ..i18n import tr
+from ..iterate import pairwise
 from .fleet import Fleet
 from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
 
@@ -136,7 +136,7 @@ class _Check:
     def row_pass(self, k: int, number: int, first: Waypoint, second: Waypoint) -> RowVisit | None:
         """The row flown end to end from waypoint ``number`` (1-based) to the next; None (and a
         problem) when the two waypoints are not a row's two ends."""
-        row = self.rows.get(first.row_id)
+        row = None if first.row_id is None else self.rows.get(first.row_id)
         pair = (first.kind, second.kind) == (ROW_START, ROW_END) and first.row_id == second.row_id
         if not pair or row is None:
             self.say(tr("UAV {k}: waypoints {a} ({kind_a}, row {row_a}) and {b} ({kind_b}, row {row_b}) are "

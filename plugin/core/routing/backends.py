@@ -36,6 +36,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from math import isfinite
+from types import ModuleType
 
 import numpy as np
 import pulp
@@ -45,6 +46,7 @@ from ..errors import PlanningError, SolveCancelled
 from ..i18n import tr
 from .instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT
 
+highspy: ModuleType | None
 try:
     import highspy
 except ImportError:  # keep no exception object: its traceback would pin the importing frame
@@ -145,14 +147,15 @@ class _CancellableHighs(pulp.HiGHS):
 
         for hook in (model.cbSimplexInterrupt, model.cbIpmInterrupt, model.cbMipInterrupt):
             hook.subscribe(stop_if_canceled)
-        if self.on_progress is not None:
-            last = [None]
+        on_progress = self.on_progress
+        if on_progress is not None:
+            last: list[tuple[float, float] | None] = [None]
 
             def tell(event):
                 figures = (event.data_out.mip_primal_bound, event.data_out.mip_dual_bound)
                 if figures != last[0]:
                     last[0] = figures
-                    self.on_progress(*figures)
+                    on_progress(*figures)
 
             model.cbMipInterrupt.subscribe(tell)
             model.cbMipImprovingSolution.subscribe(tell)
@@ -167,6 +170,7 @@ class _CancellableHighs(pulp.HiGHS):
             return pulp.LpStatusNotSolved, pulp.LpSolutionNoSolutionFound
 
     def has_incumbent(self, lp) -> bool:
+        assert highspy is not None  # make_solver builds this class only when highspy imports
         feasible = highspy.SolutionStatus.kSolutionStatusFeasible
         return lp.solverModel.getInfo().primal_solution_status == feasible
 

@@ -30,10 +30,11 @@ max_k (d_k + φ_k(n_k)) over row counts n_k ≥ 1 adding up to R is found by dyn
 **Setup.** Hence for exactly m launched UAVs, V ≥ B(m), the least v with v ≥ d_k + s_k for
 every k ≤ m, Σ_{k≤m} min(L_k, v − d_k) ≥ F(m) (each f_k is at most min(L_k, V − d_k) and
 they add up to F(m)), and Σ_{k≤m} n_k(v) ≥ R: all three are necessary, so the larger of the
-least v meeting the first two and the least v meeting the third is a lower bound. B(m) = +inf when even Σ L_k < F(m), or s_k > L_k, or m > R
-(a launched UAV flies at least one row). This dominates both max(d_m + s_m, …) and the mean
-bound (Σ_{k≤m} d_k + F(m)) / m. Finally V ≥ min over the allowed m of B(m)
-(:func:`mission_lower_bound`), which never exceeds the optimum of the instance.
+least v meeting the first two and the least v meeting the third is a lower bound. B(m) = +inf
+when even Σ L_k < F(m), or s_k > L_k, or m > R (a launched UAV flies at least one row). This
+dominates both max(d_m + s_m, …) and the mean bound (Σ_{k≤m} d_k + F(m)) / m. Finally
+V ≥ min over the allowed m of B(m) (:func:`mission_lower_bound`), which never exceeds the
+optimum of the instance.
 """
 
 from math import inf, isfinite
@@ -115,7 +116,8 @@ def count_bounds(instance: RoutingInstance) -> list[float]:
     rows = row_count(instance.node_count)
     bounds = []
     for m in range(1, instance.slot_count + 1):
-        fluid = _water_level(delays[:m], batteries[:m], np.array(sorties[:m]), flight_lower_bound(instance, m))
+        fluid = _water_level(delays[:m], batteries[:m], np.array(sorties[:m]),
+                             flight_lower_bound(instance, m))
         bounds.append(max(fluid, _row_count_level(delays[:m], batteries[:m], least[:m], rows)))
     return bounds
 

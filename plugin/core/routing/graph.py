@@ -16,12 +16,12 @@ asymmetric (a turn or wind model later); the solver never assumes C_ij = C_ji.
 """
 
 from collections.abc import Sequence
-from itertools import pairwise
 from typing import Protocol
 
 import numpy as np
 
 from ..geometry.rows import Point, Row
+from ..iterate import pairwise
 from ..mission.fleet import Fleet
 
 BASE_NODE = 0

@@ -64,7 +64,8 @@ class _Legs:
 
 @dataclass(frozen=True)
 class TourTable:
-    """Every set of rows (bit r of a mask = 0-based row r) one UAV can fly within the cap it was listed for."""
+    """Every set of rows (bit r of a mask = 0-based row r) one UAV can fly within the cap it was
+    listed for."""
     masks: np.ndarray
     """(T,) int64 row sets."""
     flights: np.ndarray
@@ -72,7 +73,8 @@ class TourTable:
 
     def sizes(self) -> np.ndarray:
         """(T,) number of rows in each set."""
-        return np.array([int(mask).bit_count() for mask in self.masks], dtype=int)
+        # The set bits of each mask's 8 bytes: int.bit_count is Python 3.10+, and this is quicker.
+        return np.unpackbits(self.masks.view(np.uint8).reshape(-1, 8), axis=1).sum(axis=1, dtype=int)
 
     def within(self, cap: float) -> TourTable:
         """The sets flown within a smaller ``cap``."""
@@ -102,9 +104,9 @@ def _layer_after(masks: np.ndarray, best: np.ndarray, legs: _Legs, cap: float, m
         if should_stop():
             raise TooManyTours()
         chunk = slice(begin, begin + size)
-        reach = (flat[chunk][:, :, None, None] + legs.step[None]).min(axis=1)           # (c, R, 2)
-        reach[((masks[chunk][:, None] >> bits) & 1).astype(bool)] = np.inf            # rows already in the set
-        alive = (reach + legs.to_base[None]).min(axis=2) <= cap                       # (c, R)
+        reach = (flat[chunk][:, :, None, None] + legs.step[None]).min(axis=1)   # (c, R, 2)
+        reach[((masks[chunk][:, None] >> bits) & 1).astype(bool)] = np.inf      # rows already in the set
+        alive = (reach + legs.to_base[None]).min(axis=2) <= cap                 # (c, R)
         sets, added = np.nonzero(alive)
         grown.append(masks[chunk][sets] | (np.int64(1) << added))
         last.append(added)
@@ -140,7 +142,7 @@ def tour_table(times_k: np.ndarray, rows: int, avoid_diagonals: bool, cap: float
     would hold more than ``max_states`` (set, pass) values, ``should_stop()`` turns true or
     there are more than :data:`MAX_ROWS` rows."""
     legs = _Legs.of(np.asarray(times_k, dtype=float), rows, avoid_diagonals)
-    cap = cap + abs(cap) * _ROUNDING                         # a sum in another order may differ in its last bit
+    cap = cap + abs(cap) * _ROUNDING              # a sum in another order may differ in its last bit
     masks, flights = [], []
     if rows > MAX_ROWS:
         raise TooManyTours()

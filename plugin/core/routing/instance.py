@@ -74,7 +74,8 @@ class RoutingInstance:
     def same_times_as(self) -> list[int]:
         """For each slot, the first slot with the same travel times (UAVs of one type)."""
         times = np.asarray(self.times)
-        return [next(j for j in range(k + 1) if np.array_equal(times[j], times[k])) for k in range(self.slot_count)]
+        return [next(j for j in range(k + 1) if np.array_equal(times[j], times[k]))
+                for k in range(self.slot_count)]
 
     def interchangeable_batches(self) -> list[list[int]]:
         """Runs of consecutive slots with the same travel times, battery and setup delay: UAVs

@@ -29,11 +29,11 @@ and of the benchmark (issue 6 compares against the paper's own model).
 from __future__ import annotations
 
 from collections.abc import Callable
-from itertools import pairwise
 
 import numpy as np
 import pulp
 
+from ..iterate import pairwise
 from .backends import ProgressHook, SolveOutcome, make_solver, solve
 from .budget import BINARY_ON
 from .graph import BASE_NODE, end_node, flight_lower_bound, row_count, start_node
@@ -222,7 +222,7 @@ class _Model:
                 if i in successor[k]:
                     return None
                 successor[k][i] = j
-        tours = []
+        tours: list[tuple[int, ...]] = []
         for nexts in successor:
             if BASE_NODE not in nexts:
                 tours.append(())

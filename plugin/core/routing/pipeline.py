@@ -143,7 +143,7 @@ class _Solve:
         if bound is None or not isfinite(bound):
             return RoutingResult(tours, mission, None, status)
         result = RoutingResult(tours, mission, min(bound, mission), status)
-        if status == TIME_LIMIT and result.gap <= TOLERANCE:
+        if status == TIME_LIMIT and result.gap is not None and result.gap <= TOLERANCE:
             return RoutingResult(tours, mission, result.lower_bound_s, OPTIMAL)
         return result
 
@@ -279,6 +279,7 @@ def _search(run: _Solve) -> None:
         return
     searched = heuristic_tours(instance, seconds, settings.is_canceled, target_s=run.lower,
                                on_plan=run.news([run.start]), initial_tours=run.start, persist=not milp)
+    assert searched is not None  # heuristic_tours returns None only without initial_tours
     if instance.mission_time(searched) < instance.mission_time(run.start):
         run.start = canonical_tours(instance, searched)
 

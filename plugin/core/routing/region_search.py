@@ -47,7 +47,7 @@ def _nearest_slots(instance: RoutingInstance, tours, critical: int) -> list[int]
         if k != critical and tour:
             theirs = [node for node in tour if node != BASE_NODE]
             distance[k] = float(times[np.ix_(own, theirs)].min())
-    return sorted(distance, key=distance.get)
+    return sorted(distance, key=distance.__getitem__)
 
 
 def _regions(instance: RoutingInstance, tours, critical: int) -> list[tuple[int, ...]]:
@@ -65,7 +65,8 @@ def _resolve(instance: RoutingInstance, tours, slots: tuple[int, ...], solver_na
     region, nodes = instance.restricted(list(slots), [r + 1 for r in rows], uav_count=len(slots))
     local = {node: index for index, node in enumerate(nodes)}
     known = tuple(tuple(local[node] for node in tours[k]) for k in slots)
-    found = solve_by_partition(region, known, solver_name, time.monotonic() + seconds, seconds, 0.0, is_canceled)
+    found = solve_by_partition(region, known, solver_name, time.monotonic() + seconds, seconds, 0.0,
+                               is_canceled)
     if found is None or not found.tours:
         return None
     return {k: tuple(nodes[i] for i in tour) for k, tour in zip(slots, found.tours)}

@@ -25,12 +25,12 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from itertools import pairwise
 
 import numpy as np
 import pulp
 
 from ..errors import SolveCancelled
+from ..iterate import pairwise
 from .backends import ProgressHook, make_solver, solve
 from .graph import row_count
 from .held_karp import TooManyTours, TourTable, quickest_tour, tour_table
@@ -81,7 +81,8 @@ def _tables(instance: RoutingInstance, ceiling: float | None, deadline: float,
     for k in range(instance.slot_count):                  # the leader's cap is the largest of its slots
         if leader[k] not in listed:
             cap = max(c for j, c in enumerate(caps) if leader[j] == leader[k])
-            listed[leader[k]] = tour_table(times[k], rows, instance.avoid_diagonals, cap, MAX_TABLE_STATES, stop)
+            listed[leader[k]] = tour_table(times[k], rows, instance.avoid_diagonals, cap, MAX_TABLE_STATES,
+                                           stop)
     tables = [listed[leader[k]].within(cap) for k, cap in enumerate(caps)]
     most = [int(t.sizes().max(initial=0)) for t in tables]
     tables = [t.at_least(rows - (sum(most) - most[k])) for k, t in enumerate(tables)]
@@ -150,7 +151,8 @@ class _Master:
         by_slot = {c.slot: c for own in self.chosen for var, c in own.items() if (var.varValue or 0) > 0.5}
         return tuple(
             () if k not in by_slot else quickest_tour(
-                instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1], instance.avoid_diagonals)
+                instance.times[k], [r for r in range(rows) if by_slot[k].mask >> r & 1],
+                instance.avoid_diagonals)
             for k in range(instance.slot_count))
 
 
@@ -174,7 +176,7 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
         return None
     if not _can_cover(columns, row_count(instance.node_count)):
         return _no_better_plan(known, ceiling)
-    memberships = sum(column.mask.bit_count() for own in columns for column in own)
+    memberships = sum(bin(column.mask).count("1") for own in columns for column in own)
     if memberships > min(MAX_MEMBERSHIPS, BUILD_RATE * (time_limit_s - (time.monotonic() - started))):
         return None
     master = _Master(instance, columns)
@@ -186,6 +188,7 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     if outcome.status == NO_SOLUTION and known is None:
         return RoutingResult((), None, None, NO_SOLUTION)
     if outcome.status == NO_SOLUTION:
+        assert known is not None and ceiling is not None  # None returned above; ceiling is known's time
         bound = None if outcome.bound is None else min(outcome.bound, ceiling)
         return RoutingResult(known, ceiling, bound, TIME_LIMIT)
     tours = master.tours(instance)

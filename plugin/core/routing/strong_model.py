@@ -34,12 +34,12 @@ it, from which plan and for how long is the last stage of :mod:`.pipeline`.
 """
 from __future__ import annotations
 
-from itertools import pairwise
 from math import isfinite
 
 import numpy as np
 import pulp
 
+from ..iterate import pairwise
 from .backends import SolveOutcome
 from .bounds import least_flights
 from .budget import BINARY_ON, TOLERANCE
@@ -322,7 +322,7 @@ class _StrongModel:
         for (k, r, o, q, p), var in self.x.items():
             if on(var):
                 following[k, r, o] = (q, p)
-        tours = []
+        tours: list[tuple[int, ...]] = []
         for k in range(self.instance.slot_count):
             first = [(r, o) for (kk, r, o), var in self.go.items() if kk == k and on(var)]
             if not first:
@@ -334,9 +334,9 @@ class _StrongModel:
                 nodes.extend((self.entry[r][o], self.exit[r][o]))
                 if on(self.home[k, r, o]):
                     break
-                current = following.get((k, r, o))
-                if current is None:
+                if (k, r, o) not in following:
                     return None
+                current = following[k, r, o]
             else:
                 return None
             tours.append((*nodes, BASE_NODE))

@@ -21,16 +21,17 @@ class CoverageRowsAlgorithm(UavAlgorithm):
     algorithm_id = "coveragerows"
     title = tr_noop("Compute coverage rows")
     styles: ClassVar[dict[str, str]] = {"OUTPUT": "coverage_rows"}
-    summary = tr_noop("Lays out the sweep rows a camera UAV flies to cover an area (Avellar et al. 2015, §3.1): "
-               "footprint L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2) spaced "
-               "d_l = h_min / N_l (eq. 3), row i at i·d_l − d_l/2 across the area (eq. 4), perpendicular to its "
-               "smallest width unless a row direction is given.")
+    summary = tr_noop("Lays out the sweep rows a camera UAV flies to cover an area (Avellar et al. 2015, "
+               "§3.1): footprint L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2) spaced "
+               "d_l = h_min / N_l (eq. 3), row i at i·d_l − d_l/2 across the area (eq. 4), perpendicular to "
+               "its smallest width unless a row direction is given.")
 
     def initAlgorithm(self, config=None):
         add_row_parameters(self)
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", tr("Coverage rows"), SOURCE_LINE),
-                 tr("One line per row, in the layer's CRS: row_id, its graph nodes node_a = 2i and node_b = 2i + 1 "
-                    "(§3.1, the base is node 1), the sweep line it lies on, length, spacing and photo count."))
+                 tr("One line per row, in the layer's CRS: row_id, its graph nodes node_a = 2i and "
+                    "node_b = 2i + 1 (§3.1, the base is node 1), the sweep line it lies on, length, spacing "
+                    "and photo count."))
         for name, label in (("ROW_COUNT", tr("Number of rows")), ("ROW_SPACING", tr("Row spacing (m)")),
                             ("FOOTPRINT_WIDTH", tr("Footprint width across track (m)")),
                             ("SWEEP_ANGLE", tr("Row direction (degrees clockwise from north)")),

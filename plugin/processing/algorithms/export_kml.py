@@ -24,28 +24,31 @@ def add_plan_layer_parameters(alg) -> None:
 class ExportKmlAlgorithm(UavAlgorithm):
     algorithm_id = "exportkml"
     title = tr_noop("Export plan to KML (Google Earth)")
-    summary = tr_noop("Writes a plan as KML, or KMZ when the file name ends in .kmz: one folder per UAV with its "
-                      "route at flight altitude (relative to the ground) and its numbered waypoints, in the UAV's "
-                      "colour, with launch, landing, flight time and battery use; the area outline and the base. "
-                      "Coordinates in WGS84 whatever the layers' CRS.")
+    summary = tr_noop("Writes a plan as KML, or KMZ when the file name ends in .kmz: one folder per UAV with "
+                      "its route at flight altitude (relative to the ground) and its numbered waypoints, in "
+                      "the UAV's colour, with launch, landing, flight time and battery use; the area outline "
+                      "and the base. Coordinates in WGS84 whatever the layers' CRS.")
     requirements = ()
 
     def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
-        self.add(QgsProcessingParameterFeatureSource("AREA", tr("Area outline"), [SOURCE_POLYGON], optional=True),
+        self.add(QgsProcessingParameterFeatureSource("AREA", tr("Area outline"), [SOURCE_POLYGON],
+                                                     optional=True),
                  tr("Optional polygon layer drawn as the survey area's outline."))
         self.add(QgsProcessingParameterBoolean("EXTRUDE", tr("Extrude routes to the ground"), False),
-                 tr("Draw a curtain from each route down to the ground, which helps read heights in Google Earth."))
+                 tr("Draw a curtain from each route down to the ground, which helps read heights in Google "
+                    "Earth."))
         self.add(QgsProcessingParameterFileDestination("OUTPUT", tr("KML file"),
                                                        tr("KML files (*.kml);;KMZ files (*.kmz)")),
                  tr("Where to write the file; .kmz gives a zipped KML."))
 
     def execute(self, parameters, context, feedback):
         routes = self.parameterAsSource(parameters, "ROUTES", context)
-        mission = mission_from_layers(routes, self.parameterAsSource(parameters, "WAYPOINTS", context), context,
-                                      routes.sourceName() if routes is not None else "",
+        mission = mission_from_layers(routes, self.parameterAsSource(parameters, "WAYPOINTS", context),
+                                      context, routes.sourceName() if routes is not None else "",
                                       self.parameterAsSource(parameters, "AREA", context))
         path = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         write_kml(mission, path, extrude=self.parameterAsBool(parameters, "EXTRUDE", context))
-        feedback.pushInfo(tr("{count} UAV route(s) written to {path}.").format(count=len(mission.routes), path=path))
+        feedback.pushInfo(tr("{count} UAV route(s) written to {path}.").format(
+            count=len(mission.routes), path=path))
         return {"OUTPUT": path}

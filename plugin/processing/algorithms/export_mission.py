@@ -1,4 +1,5 @@
-"""``uavcoverage:exportmission``: one autopilot mission file per UAV (QGroundControl .plan, MAVLink .waypoints)."""
+"""``uavcoverage:exportmission``: one autopilot mission file per UAV (QGroundControl .plan, MAVLink
+.waypoints)."""
 
 import os
 
@@ -21,30 +22,32 @@ WRITERS = {"plan": write_qgc_plan, "waypoints": write_mavlink_waypoints}
 class ExportMissionAlgorithm(UavAlgorithm):
     algorithm_id = "exportmission"
     title = tr_noop("Export plan to autopilot mission files")
-    summary = tr_noop("Writes one mission per UAV for the ground station: QGroundControl .plan (take-off, a waypoint "
-                      "at each row end, the camera triggering by distance along each row, return to launch) and/or "
-                      "MAVLink .waypoints (QGC WPL 110, read by Mission Planner and QGroundControl). Files are named "
-                      "<layer>_uav<k>.plan / .waypoints.")
+    summary = tr_noop("Writes one mission per UAV for the ground station: QGroundControl .plan (take-off, a "
+                      "waypoint at each row end, the camera triggering by distance along each row, return to "
+                      "launch) and/or MAVLink .waypoints (QGC WPL 110, read by Mission Planner and "
+                      "QGroundControl). Files are named <layer>_uav<k>.plan / .waypoints.")
     requirements = ()
 
     def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
         self.add(QgsProcessingParameterEnum("FORMAT", tr("File format"), [
-            tr("QGroundControl plan (.plan)"), tr("MAVLink waypoints (.waypoints)"), tr("Both")], defaultValue=2),
+            tr("QGroundControl plan (.plan)"), tr("MAVLink waypoints (.waypoints)"),
+            tr("Both")], defaultValue=2),
             tr("Which files to write for each UAV."))
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", tr("Output folder")),
-                 tr("Folder for the files (created when missing); existing files of the same name are replaced."))
+                 tr("Folder for the files (created when missing); existing files of the same name are "
+                    "replaced."))
         self.addOutput(QgsProcessingOutputNumber("FILE_COUNT", tr("Files written")))
 
     def execute(self, parameters, context, feedback):
         routes = self.parameterAsSource(parameters, "ROUTES", context)
-        mission = mission_from_layers(routes, self.parameterAsSource(parameters, "WAYPOINTS", context), context,
-                                      routes.sourceName() if routes is not None else "")
+        mission = mission_from_layers(routes, self.parameterAsSource(parameters, "WAYPOINTS", context),
+                                      context, routes.sourceName() if routes is not None else "")
         folder = self.parameterAsString(parameters, "OUTPUT_FOLDER", context)
         os.makedirs(folder, exist_ok=True)
         if mission.trigger_distance_m is None:
-            feedback.pushWarning(tr("The routes carry no photo trigger distance (plan with the sensor height to get "
-                                    "one): the files have no camera commands."))
+            feedback.pushWarning(tr("The routes carry no photo trigger distance (plan with the sensor height "
+                                    "to get one): the files have no camera commands."))
         count = 0
         for route in mission.routes:
             for ext in FORMATS[self.parameterAsEnum(parameters, "FORMAT", context)]:

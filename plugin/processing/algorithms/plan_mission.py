@@ -18,8 +18,10 @@ from qgis.core import (
     QgsProcessingParameterPoint,
 )
 
+from ...core.choices import BALANCING, FORMULATIONS, MILP_SOLVERS
 from ...core.export import write_kml
 from ...core.i18n import tr, tr_noop
+from ...core.units import minutes
 from ...dependencies import GEOMETRY, SOLVERS
 from .. import engine
 from ..base import FeedbackProgress, UavAlgorithm
@@ -34,8 +36,6 @@ from ..compat import (
     WKB_POINT_Z,
 )
 from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
-from ...core.choices import BALANCING, FORMULATIONS, MILP_SOLVERS
-from ...core.units import minutes
 from ..fleet_parameters import add_fleet_parameters, read_fleet
 from ..qgis_io import to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
@@ -45,11 +45,11 @@ class PlanMissionAlgorithm(UavAlgorithm):
     algorithm_id = "planmission"
     title = tr_noop("Plan multi-UAV coverage mission")
     summary = tr_noop(
-        "Plans a minimum-time coverage mission for a team of camera UAVs (Avellar et al. 2015): sweep rows from the "
-        "camera, altitude and overlap (eqs. 1–4), then the routing MILP of eqs. 5–16 decides how many UAVs to launch "
-        "and which rows each flies, in which order and direction, given the operators' cumulative setup time "
-        "t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, waypoints with times from mission "
-        "start, and the rows with the UAV that flies them.")
+        "Plans a minimum-time coverage mission for a team of camera UAVs (Avellar et al. 2015): sweep rows "
+        "from the camera, altitude and overlap (eqs. 1–4), then the routing MILP of eqs. 5–16 decides how "
+        "many UAVs to launch and which rows each flies, in which order and direction, given the operators' "
+        "cumulative setup time t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, "
+        "waypoints with times from mission start, and the rows with the UAV that flies them.")
     requirements = GEOMETRY + SOLVERS
     styles: ClassVar[dict[str, str]] = {"OUTPUT_ROUTES": "routes", "OUTPUT_WAYPOINTS": "waypoints",
                                         "OUTPUT_ROWS": "planned_rows"}
@@ -57,30 +57,34 @@ class PlanMissionAlgorithm(UavAlgorithm):
     def initAlgorithm(self, config=None):
         add_row_parameters(self)
         self.add(QgsProcessingParameterPoint("BASE", tr("Launch point (base)")),
-                 tr("Where the UAVs take off and land (graph node 1). Pick it on the map or type 'x,y [EPSG:code]'."))
+                 tr("Where the UAVs take off and land (graph node 1). Pick it on the map or type "
+                    "'x,y [EPSG:code]'."))
         add_fleet_parameters(self)
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
-                 tr("One 3-D line per launched UAV at flight altitude, base to base: launch order, name, setup, "
-                    "launch, flight and landing minutes from mission start, length, rows and battery use."))
+                 tr("One 3-D line per launched UAV at flight altitude, base to base: launch order, name, "
+                    "setup, launch, flight and landing minutes from mission start, length, rows and battery "
+                    "use."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_WAYPOINTS", tr("Waypoints"), SOURCE_POINT),
-                 tr("Every turn point in flight order: UAV, sequence, kind (base, row_start = camera on, row_end = "
-                    "camera off), row, altitude and time from mission start."))
+                 tr("Every turn point in flight order: UAV, sequence, kind (base, row_start = camera on, "
+                    "row_end = camera off), row, altitude and time from mission start."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
                  tr("The coverage rows with the UAV that flies each, its place in that UAV's route and the "
                     "direction (forward = node_a to node_b)."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE,
                                                    optional=True),
-                 tr("A table, one row per launched UAV: launch order, the operator who prepares it, when setup "
-                    "starts, take-off, landing, flight minutes and battery use (minutes from mission start)."))
+                 tr("A table, one row per launched UAV: launch order, the operator who prepares it, when "
+                    "setup starts, take-off, landing, flight minutes and battery use (minutes from mission "
+                    "start)."))
         self.add(QgsProcessingParameterFileDestination("OUTPUT_KML", tr("KML for Google Earth"),
-                                                       tr("KML files (*.kml);;KMZ files (*.kmz)"), optional=True,
-                                                       createByDefault=False),
+                                                       tr("KML files (*.kml);;KMZ files (*.kmz)"),
+                                                       optional=True, createByDefault=False),
                  tr("Optional: also write the plan as KML/KMZ, as 'Export plan to KML' does."))
         self.addOutput(QgsProcessingOutputNumber("MISSION_TIME", tr("Mission time (min)")))
         self.addOutput(QgsProcessingOutputNumber("UAVS_USED", tr("UAVs launched")))
         self.addOutput(QgsProcessingOutputString("SOLVER_STATUS", tr("Solver status")))
         self.addOutput(QgsProcessingOutputNumber("GAP", tr("Optimality gap (%)")))
-        self.addOutput(QgsProcessingOutputNumber("LOWER_BOUND", tr("Proven lower bound on the mission time (min)")))
+        self.addOutput(QgsProcessingOutputNumber("LOWER_BOUND",
+                                                 tr("Proven lower bound on the mission time (min)")))
 
     def solve_options(self, parameters, context):
         solver = MILP_SOLVERS[self.parameterAsEnum(parameters, "SOLVER", context)]
@@ -131,8 +135,8 @@ class PlanMissionAlgorithm(UavAlgorithm):
         row_fields = make_fields(PLANNED_ROW_FIELDS)
         routes, routes_id = self.parameterAsSink(parameters, "OUTPUT_ROUTES", context, route_fields,
                                                  WKB_LINESTRING_Z, crs)
-        waypoints, waypoints_id = self.parameterAsSink(parameters, "OUTPUT_WAYPOINTS", context, waypoint_fields,
-                                                       WKB_POINT_Z, crs)
+        waypoints, waypoints_id = self.parameterAsSink(parameters, "OUTPUT_WAYPOINTS", context,
+                                                       waypoint_fields, WKB_POINT_Z, crs)
         rows_sink, rows_id = self.parameterAsSink(parameters, "OUTPUT_ROWS", context, row_fields,
                                                   WKB_LINESTRING, crs)
         visits = {}
@@ -140,17 +144,19 @@ class PlanMissionAlgorithm(UavAlgorithm):
             feature = QgsFeature(route_fields)
             feature.setGeometry(to_qgis_line(frame, [wp.xy for wp in route.waypoints], altitude))
             feature.setAttributes([route.launch_order, route.uav.name, minutes(route.setup_delay_s),
-                                   minutes(route.launch_s), minutes(route.flight_time_s), minutes(route.land_s),
-                                   route.length_m, len(route.rows), 100 * route.battery_fraction,
-                                   area_rows.photo_spacing])
+                                   minutes(route.launch_s), minutes(route.flight_time_s),
+                                   minutes(route.land_s), route.length_m, len(route.rows),
+                                   100 * route.battery_fraction, area_rows.photo_spacing])
             routes.addFeature(feature, FAST_INSERT)
             for seq, wp in enumerate(route.waypoints, start=1):
                 point = QgsFeature(waypoint_fields)
                 point.setGeometry(to_qgis_point(frame, wp.xy, altitude))
-                point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, altitude, minutes(wp.eta_s)])
+                point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, altitude,
+                                     minutes(wp.eta_s)])
                 waypoints.addFeature(point, FAST_INSERT)
             for order, visit in enumerate(route.rows, start=1):
-                visits[visit.row_id] = (route.launch_order, order, "reversed" if visit.reversed else "forward")
+                visits[visit.row_id] = (route.launch_order, order,
+                                        "reversed" if visit.reversed else "forward")
         for row in area_rows.decomposition.rows:
             feature = QgsFeature(row_fields)
             feature.setGeometry(to_qgis_line(frame, (row.start, row.end)))
@@ -165,23 +171,25 @@ class PlanMissionAlgorithm(UavAlgorithm):
             return {}
         for route in plan.routes:
             feature = QgsFeature(fields)
-            feature.setAttributes([route.launch_order, route.uav.name, route.operator, minutes(route.setup_start_s),
-                                   minutes(route.launch_s), minutes(route.land_s), minutes(route.flight_time_s),
+            feature.setAttributes([route.launch_order, route.uav.name, route.operator,
+                                   minutes(route.setup_start_s), minutes(route.launch_s),
+                                   minutes(route.land_s), minutes(route.flight_time_s),
                                    100 * route.battery_fraction, len(route.rows)])
             sink.addFeature(feature, FAST_INSERT)
         return {"OUTPUT_SCHEDULE": dest_id}
 
     @staticmethod
     def report_plan(feedback, plan) -> None:
-        feedback.pushInfo(tr("Mission time {minutes:.2f} min with {count} UAV(s); solver status: {status}.").format(
-            minutes=minutes(plan.mission_time_s), count=plan.uavs_used, status=plan.status))
+        feedback.pushInfo(
+            tr("Mission time {minutes:.2f} min with {count} UAV(s); solver status: {status}.").format(
+                minutes=minutes(plan.mission_time_s), count=plan.uavs_used, status=plan.status))
         if plan.lower_bound_s is not None and plan.gap is not None:
             feedback.pushInfo(tr("Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above "
                                  "the best possible mission time.").format(
                 bound=minutes(plan.lower_bound_s), gap=100.0 * plan.gap))
         for route in plan.routes:
-            feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, "
-                                 "lands {land:.1f} min, battery {battery:.0f} %.").format(
-                k=route.launch_order, name=route.uav.name, rows=len(route.rows), launch=minutes(route.launch_s),
-                flight=minutes(route.flight_time_s), land=minutes(route.land_s),
-                battery=100 * route.battery_fraction))
+            feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight "
+                                 "{flight:.1f} min, lands {land:.1f} min, battery {battery:.0f} %.").format(
+                k=route.launch_order, name=route.uav.name, rows=len(route.rows),
+                launch=minutes(route.launch_s), flight=minutes(route.flight_time_s),
+                land=minutes(route.land_s), battery=100 * route.battery_fraction))

@@ -217,7 +217,8 @@ class _Routes:
         return _Route(seq, prefix, suffix, flight, self.land(k, flight, seq))
 
     def tour(self, k: int, seq: list[int]) -> tuple[int, ...]:
-        """The node tour of ``seq`` for slot k with its best directions (the node numbering of :mod:`..graph`)."""
+        """The node tour of ``seq`` for slot k with its best directions (the node numbering of
+        :mod:`..graph`)."""
         if not seq:
             return ()
         prefix = self.prefix(k, seq)
