@@ -9,21 +9,13 @@ import os
 import re
 import sys
 from dataclasses import dataclass
-from importlib import import_module, metadata
+from importlib import import_module
 
 from .core.i18n import tr
 
-
-def installed_version(module_name: str, module) -> str:
-    """The version of the installed distribution of ``module_name``, else the module's ``__version__``.
-
-    Debian's python3-shapely 2.2 reports ``__version__`` "0+unknown" (built without its git tags);
-    its installed metadata says 2.2.0.
-    """
-    try:
-        return metadata.version(module_name)
-    except metadata.PackageNotFoundError:
-        return str(getattr(module, "__version__", "0"))
+UNKNOWN_VERSION = "0+unknown"
+"""What a package built without its version (Debian sid's python3-shapely 2.2) reports, in its
+``__version__`` and in its installed metadata alike."""
 
 
 @dataclass(frozen=True)
@@ -31,6 +23,8 @@ class Requirement:
     module: str
     pip_spec: str
     min_major: int = 0
+    since_min_major: str = ""
+    """A module attribute that first came with ``min_major``: it tells a release that reports no version."""
 
     def problem(self) -> str | None:
         """None when importable (and new enough), else the reason in words."""
@@ -38,7 +32,9 @@ class Requirement:
             mod = import_module(self.module)
         except Exception as exc:  # ImportError, or a broken install raising anything
             return tr("{module} is not installed ({reason})").format(module=self.module, reason=str(exc))
-        version = installed_version(self.module, mod)
+        version = str(getattr(mod, "__version__", UNKNOWN_VERSION))
+        if version == UNKNOWN_VERSION and self.since_min_major and hasattr(mod, self.since_min_major):
+            return None
         major = int(version.split(".")[0]) if version.split(".")[0].isdigit() else 0
         if major < self.min_major:
             return tr("{module} {version} is too old; {spec} is needed").format(
@@ -65,7 +61,8 @@ def geos_series(version: str) -> tuple[int, int] | None:
     return (int(match.group(1)), int(match.group(2))) if match else None
 
 
-GEOMETRY = (Requirement("shapely", "shapely>=2", min_major=2), Requirement("pyproj", "pyproj"))
+GEOMETRY = (Requirement("shapely", "shapely>=2", min_major=2, since_min_major="get_coordinates"),
+            Requirement("pyproj", "pyproj"))
 SOLVERS = (Requirement("pulp", "pulp>=2.8,<4"),)
 
 
@@ -98,7 +95,7 @@ def missing_message(requirements, qgis_geos_version: str = "") -> str | None:
 def _numpy_major() -> int | None:
     """The major version of the numpy QGIS's Python has, or None without numpy."""
     try:
-        return int(installed_version("numpy", import_module("numpy")).split(".")[0])
+        return int(str(import_module("numpy").__version__).split(".")[0])
     except (ImportError, ValueError):
         return None
 

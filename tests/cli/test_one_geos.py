@@ -10,10 +10,9 @@ import sys
 import xml.etree.ElementTree as ET
 
 import pytest
-from conftest import QgisProcess, stage_copy, venv_site_packages
+from cli_helpers import PAPER_CAMERA, QgisProcess, installed, venv_site_packages
 
-PLAN = ["--SENSOR_WIDTH=6.17", "--FOCAL_LENGTH=5.0", "--ALTITUDE=120", "--SIDE_OVERLAP=30",
-        "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2", "--SETUP_TIME=4",
+PLAN = [*PAPER_CAMERA, "--BASE=-44.2087556,-19.4784191 [EPSG:4326]", "--MAX_UAVS=2", "--SETUP_TIME=4",
         "--MAX_FLIGHT_TIME=30", "--TIME_LIMIT=5"]
 KML = "{http://www.opengis.net/kml/2.2}"
 REPEATS = 20
@@ -68,11 +67,8 @@ def mismatched_shapely(tmp_path_factory, qgis_process) -> str:
 
 
 def test_a_shapely_on_another_geos_is_refused_with_both_versions_and_the_fix(mismatched_shapely, sample_field,
-                                                                              tmp_path):
-    plugins = tmp_path / "plugins"
-    stage_copy(plugins)
-    tool = QgisProcess(tmp_path / "profile", plugins, f"{mismatched_shapely}:{venv_site_packages()}")
-    tool.run("plugins", "enable", "uavcoverage")
+                                                                              tmp_path, plugin_zip):
+    tool = installed(tmp_path / "profile", plugin_zip, f"{mismatched_shapely}:{venv_site_packages()}")
     ours = ".".join(tool.run_json("list")["geos_version"].split(".")[:2])
     done = tool.run("run", "uavcoverage:planmission", f"--INPUT={sample_field}", *PLAN,
                     *plan_outputs(tmp_path, "refused"), check=False)

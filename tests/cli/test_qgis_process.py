@@ -1,12 +1,11 @@
-"""The provider under qgis_process: enable, list, help, run — as a script user drives it."""
+"""The provider under qgis_process: enable, list, help, run — as a script user drives it, on the plugin
+installed from the zip ``make package`` builds."""
 
 import json
 import sqlite3
 import zipfile
 
-from conftest import QgisProcess, venv_site_packages
-
-PAPER_CAMERA = ["--SENSOR_WIDTH=6.17", "--FOCAL_LENGTH=5.0", "--ALTITUDE=120", "--SIDE_OVERLAP=30"]
+from cli_helpers import PAPER_CAMERA, PLUGIN, installed
 
 
 def gpkg_count(path, table) -> int:
@@ -59,43 +58,34 @@ def test_bad_value_gives_a_message_not_a_traceback(qgis_process, sample_field, t
     assert not (tmp_path / "rows.gpkg").exists()
 
 
-def test_missing_python_packages_are_named_in_plain_words(tmp_path, sample_field):
-    """QGIS's own Python has no shapely or pulp: exactly a user who has not installed the dependencies."""
-    from conftest import stage_copy
-
-    plugins = tmp_path / "plugins"
-    stage_copy(plugins)
-    bare = QgisProcess(tmp_path / "profile", plugins, python_path=None)
-    bare.run("plugins", "enable", "uavcoverage")
+def test_missing_python_packages_are_named_in_plain_words(tmp_path, sample_field, plugin_zip):
+    """QGIS's own Python has no pulp (nor shapely on Debian 12): a user who has not installed the
+    dependencies. Debian 13 and sid's QGIS Python may already have shapely and pyproj from apt."""
+    bare = installed(tmp_path / "profile", plugin_zip, python_path=None)
     assert "uavcoverage:planmission" in bare.run("list").stdout      # the provider still loads
-    done = bare.run("run", "uavcoverage:coveragerows", f"--INPUT={sample_field}", *PAPER_CAMERA,
-                    f"--OUTPUT={tmp_path / 'rows.gpkg'}", check=False)
+    done = bare.run("run", "uavcoverage:planmission", f"--INPUT={sample_field}", *PAPER_CAMERA,
+                    "--BASE=-44.2087556,-19.4784191 [EPSG:4326]",
+                    *(f"--{key}={tmp_path / key.lower()}.gpkg" for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS",
+                                                                         "OUTPUT_ROWS")), check=False)
     text = done.stdout + done.stderr
     assert done.returncode != 0
-    assert "shapely" in text and "pip install" in text and "qpip" in text
+    assert "pulp is not installed" in text and '"pulp>=2.8,<4"' in text
+    assert "pip install" in text and "qpip" in text
     assert "Traceback" not in text
+    assert not list(tmp_path.glob("output_*.gpkg"))
 
 
-def test_package_zip_installs_into_a_profile_and_runs(tmp_path, sample_field):
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    repo = Path(__file__).resolve().parents[2]
-    zip_path = tmp_path / "uavcoverage.zip"
-    subprocess.run([sys.executable, str(repo / "scripts" / "package.py"), str(zip_path)], check=True,
-                   capture_output=True)
-    profile = tmp_path / "profile"
-    plugins = profile / "profiles" / "default" / "python" / "plugins"
-    with zipfile.ZipFile(zip_path) as archive:
-        names = archive.namelist()
-        assert "uavcoverage/metadata.txt" in names and "uavcoverage/i18n/uavcoverage_pt_BR.qm" in names
-        assert not [n for n in names if n.startswith(("uavcoverage/tests/", "uavcoverage/bench/"))]
-        archive.extractall(plugins)
-    installed = QgisProcess(profile, None, venv_site_packages())
-    installed.run("plugins", "enable", "uavcoverage")
-    result = installed.run_json("run", "uavcoverage:coveragerows", f"--INPUT={sample_field}", *PAPER_CAMERA,
-                                f"--OUTPUT={tmp_path / 'rows.gpkg'}")
-    assert result["results"]["ROW_COUNT"] == 9
-
-
+def test_the_installed_plugin_is_the_package_zip_with_its_translations_only(plugin_zip, qgis_process):
+    """What `make package` ships (the committed tree and the compiled .qm) is what every test here runs."""
+    with zipfile.ZipFile(plugin_zip) as archive:
+        files = {name for name in archive.namelist() if not name.endswith("/")}
+    assert {"uavcoverage/metadata.txt", "uavcoverage/__init__.py",
+            "uavcoverage/i18n/uavcoverage_pt_BR.qm"} <= files
+    assert not [name for name in files if not name.startswith("uavcoverage/")]
+    assert not [name for name in files if name.startswith(("uavcoverage/tests/", "uavcoverage/bench/",
+                                                           "uavcoverage/scripts/"))]
+    # the session's profile holds that zip and nothing else of ours (Python adds __pycache__ on import)
+    here = {path.relative_to(qgis_process.plugins).as_posix()
+            for path in (qgis_process.plugins / PLUGIN).rglob("*")
+            if path.is_file() and "__pycache__" not in path.parts}
+    assert here == files

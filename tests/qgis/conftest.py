@@ -31,13 +31,19 @@ def metadata():
     return read_metadata()
 
 
-@pytest.fixture()
-def sample_field():
-    return f"{SAMPLE}|layername=field"
+@pytest.fixture(scope="session")
+def sample_gpkg() -> Path:
+    """resources/sample/field.gpkg: layers "field" (the area) and "base" (the launch point)."""
+    return SAMPLE
 
 
 @pytest.fixture()
-def sample_base_layer():
-    layer = QgsVectorLayer(f"{SAMPLE}|layername=base", "base", "ogr")
+def sample_field(sample_gpkg):
+    return f"{sample_gpkg}|layername=field"
+
+
+@pytest.fixture()
+def sample_base_layer(sample_gpkg):
+    layer = QgsVectorLayer(f"{sample_gpkg}|layername=base", "base", "ogr")
     assert layer.isValid()
     return layer

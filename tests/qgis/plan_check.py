@@ -1,14 +1,19 @@
-"""An independent check of a plan *as the user reads it*: from the output layers' geometry alone.
+"""What the QGIS-layer tests share (fixtures are in conftest.py): the paper's camera, the KML namespace,
+and an independent check of a plan *as the user reads it*, from the output layers' geometry alone.
 
-Shares no code with the plugin: lengths are measured on the ellipsoid with QgsDistanceArea from the
-route and waypoint geometries, and every number in the attribute tables is recomputed from them and
-from the parameters the user gave.
+The check shares no code with the plugin: lengths are measured on the ellipsoid with QgsDistanceArea
+from the route and waypoint geometries, and every number in the attribute tables is recomputed from
+them and from the parameters the user gave.
 """
 
 import math
 
 import pytest
 from qgis.core import QgsCoordinateTransformContext, QgsDistanceArea, QgsPointXY
+
+PAPER_CAMERA = {"SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "ALTITUDE": 120, "SIDE_OVERLAP": 30}
+"""§5: the Canon's 6.17 mm sensor behind f = 5.0 mm, flown at 120 m with 30 % side overlap."""
+KML = "{http://www.opengis.net/kml/2.2}"
 
 
 def ellipsoidal_length(layer, polyline) -> float:

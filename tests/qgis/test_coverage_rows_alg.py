@@ -4,6 +4,7 @@ import math
 
 import processing
 import pytest
+from plan_check import PAPER_CAMERA
 from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsCoordinateTransform,
@@ -13,8 +14,6 @@ from qgis.core import (
     QgsProject,
     QgsVectorLayer,
 )
-
-PAPER_CAMERA = {"SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "ALTITUDE": 120, "SIDE_OVERLAP": 30}
 
 
 def memory_polygon(wkt: str, crs: str = "EPSG:32723") -> QgsVectorLayer:

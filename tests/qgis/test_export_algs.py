@@ -6,6 +6,7 @@ import zipfile
 
 import processing
 import pytest
+from plan_check import KML
 from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsCoordinateTransform,
@@ -14,17 +15,13 @@ from qgis.core import (
     QgsVectorLayer,
 )
 
-KML = "{http://www.opengis.net/kml/2.2}"
-
 
 @pytest.fixture(scope="module")
-def utm_plan(plugin, tmp_path_factory):
-    from conftest import SAMPLE
-
+def utm_plan(plugin, tmp_path_factory, sample_gpkg):
     out = tmp_path_factory.mktemp("utm_plan")
     field = str(out / "field_utm.gpkg")
-    processing.run("native:reprojectlayer", {"INPUT": f"{SAMPLE}|layername=field", "TARGET_CRS": "EPSG:32723",
-                                             "OUTPUT": field})
+    processing.run("native:reprojectlayer", {"INPUT": f"{sample_gpkg}|layername=field",
+                                             "TARGET_CRS": "EPSG:32723", "OUTPUT": field})
     result = processing.run("uavcoverage:planmission", {
         "INPUT": field, "BASE": "-44.2087556,-19.4784191 [EPSG:4326]", "SENSOR_WIDTH": 6.17,
         "FOCAL_LENGTH": 5.0, "ALTITUDE": 110, "SIDE_OVERLAP": 30, "SENSOR_HEIGHT": 4.55, "FRONT_OVERLAP": 75,

@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import processing
 import pytest
-from plan_check import check_plan_layers
+from plan_check import KML, PAPER_CAMERA, check_plan_layers
 from qgis.core import (
     QgsCategorizedSymbolRenderer,
     QgsFeature,
@@ -17,8 +17,6 @@ from qgis.core import (
     QgsVectorLayer,
 )
 
-KML = "{http://www.opengis.net/kml/2.2}"
-CAMERA = {"SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "ALTITUDE": 120, "SIDE_OVERLAP": 30}
 FLEET = {"MAX_UAVS": 3, "OPERATORS": 1, "SETUP_TIME": 4, "MAX_FLIGHT_TIME": 20, "SPEED": 15, "TIME_LIMIT": 30}
 
 
@@ -33,12 +31,10 @@ def layers(result, *keys):
 
 
 @pytest.fixture(scope="module")
-def sample_plan(plugin, tmp_path_factory):
-    from conftest import SAMPLE
-
+def sample_plan(plugin, tmp_path_factory, sample_gpkg):
     out = tmp_path_factory.mktemp("plan")
-    base = QgsVectorLayer(f"{SAMPLE}|layername=base", "base", "ogr")
-    params = {"INPUT": f"{SAMPLE}|layername=field", "BASE": base_text(base), **CAMERA, **FLEET,
+    base = QgsVectorLayer(f"{sample_gpkg}|layername=base", "base", "ogr")
+    params = {"INPUT": f"{sample_gpkg}|layername=field", "BASE": base_text(base), **PAPER_CAMERA, **FLEET,
               "SENSOR_HEIGHT": 4.55, "FRONT_OVERLAP": 70,
               "OUTPUT_ROUTES": str(out / "routes.gpkg"), "OUTPUT_WAYPOINTS": str(out / "waypoints.gpkg"),
               "OUTPUT_ROWS": str(out / "rows.gpkg"), "OUTPUT_SCHEDULE": str(out / "schedule.gpkg"),
@@ -97,7 +93,7 @@ def test_kml_written_in_the_same_run_matches_the_waypoints(sample_plan):
 
 
 def test_toolbox_loading_styles_the_layers(plugin, sample_field, sample_base_layer, qgis_new_project):
-    params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **CAMERA, **FLEET,
+    params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **PAPER_CAMERA, **FLEET,
               "TIME_LIMIT": 10, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
               "OUTPUT_ROWS": "TEMPORARY_OUTPUT", "OUTPUT_SCHEDULE": "TEMPORARY_OUTPUT"}
     processing.runAndLoadResults("uavcoverage:planmission", params)
@@ -122,7 +118,7 @@ def small_square(size=300.0):
 ])
 def test_bad_fleet_input_is_refused_in_words(plugin, change, words, tmp_path):
     out = tmp_path / "routes.gpkg"
-    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, **change,
+    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **PAPER_CAMERA, **FLEET, **change,
               "OUTPUT_ROUTES": str(out), "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
               "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     with pytest.raises(QgsProcessingException, match=words):
@@ -148,8 +144,8 @@ def fleet_table(columns, rows):
     (fleet_table([("name", "string"), ("speed_ms", "double")], [("A", 15.0)]), "max_flight_min"),
 ])
 def test_bad_fleet_table_is_refused_in_words(plugin, table, words):
-    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "FLEET": table,
-              "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
+    params = {"INPUT": small_square(), "BASE": "-50,-50 [EPSG:32723]", **PAPER_CAMERA, **FLEET,
+              "FLEET": table, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
               "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     with pytest.raises(QgsProcessingException, match=words):
         processing.run("uavcoverage:planmission", params)
@@ -158,9 +154,9 @@ def test_bad_fleet_table_is_refused_in_words(plugin, table, words):
 def test_fleet_table_sets_names_speeds_and_batteries(plugin):
     table = fleet_table([("name", "string"), ("speed_ms", "double"), ("max_flight_min", "double")],
                         [("Harpia", 12.0, 25.0), ("Carcara", 18.0, 15.0)])
-    params = {"INPUT": small_square(600), "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "FLEET": table,
-              "SETUP_TIME": 0.5, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
-              "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
+    params = {"INPUT": small_square(600), "BASE": "-50,-50 [EPSG:32723]", **PAPER_CAMERA, **FLEET,
+              "FLEET": table, "SETUP_TIME": 0.5, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT",
+              "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT", "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     result = processing.run("uavcoverage:planmission", params)
     speeds = {"Harpia": 12.0, "Carcara": 18.0}
     for feature in result["OUTPUT_ROUTES"].getFeatures():
@@ -173,7 +169,7 @@ def test_cancel_stops_the_solver_within_seconds(plugin):
 
     feedback = QgsProcessingFeedback()
     big = small_square(2500)
-    params = {"INPUT": big, "BASE": "-50,-50 [EPSG:32723]", **CAMERA, **FLEET, "MAX_UAVS": 4,
+    params = {"INPUT": big, "BASE": "-50,-50 [EPSG:32723]", **PAPER_CAMERA, **FLEET, "MAX_UAVS": 4,
               "MAX_FLIGHT_TIME": 60, "TIME_LIMIT": 120, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT",
               "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT", "OUTPUT_ROWS": "TEMPORARY_OUTPUT"}
     timer = threading.Timer(2.0, feedback.cancel)

@@ -1,18 +1,13 @@
 """metadata.txt's changelog= is CHANGELOG.md's released versions, as scripts/changelog.py writes them."""
 
 import configparser
-import importlib.util
 import re
-from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
+from helpers import REPO, load_script
 
 
 def _script():
-    spec = importlib.util.spec_from_file_location("changelog", REPO / "scripts" / "changelog.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("changelog")
 
 
 def _as_qgis_reads(metadata: str) -> configparser.SectionProxy:

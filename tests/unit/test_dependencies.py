@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 import shapely
+from helpers import REPO
 from uavcoverage.plugin.dependencies import (
     GEOMETRY,
     OLDEST_GEOS,
@@ -21,8 +22,6 @@ from uavcoverage.plugin.dependencies import (
     refusal_message,
     shapely_fix,
 )
-
-REPO = Path(__file__).resolve().parents[2]
 
 
 def test_installed_requirements_give_no_message():
@@ -124,20 +123,44 @@ def test_every_shapely_function_the_core_calls_exists_in_this_shapely():
                                                      f"({shapely.__version__})")
 
 
-@pytest.mark.parametrize(("python", "geos"), [("3.11", (3, 11)), ("3.13", (3, 13)), ("3.14", (3, 14))])
-def test_qpip_requirements_pick_the_wheels_of_the_distributions_geos(python, geos):
-    """requirements.txt (qpip) on Debian 12, 13 and sid: one shapely line applies, the series of its GEOS."""
+def _qpip_shapely_requirement(python: str):
+    """The one shapely line of requirements.txt that applies on Linux with this Python."""
     from packaging.requirements import Requirement as Pep508
 
     lines = [line.split(" #")[0].strip() for line in (REPO / "requirements.txt").read_text().splitlines()]
     shapely_lines = [Pep508(line) for line in lines if line.startswith("shapely")]
     environment = {"sys_platform": "linux", "python_version": python, "python_full_version": f"{python}.0"}
     chosen = [req for req in shapely_lines if req.marker is None or req.marker.evaluate(environment)]
-    assert len(chosen) == 1
-    assert f"shapely{chosen[0].specifier}" == str(Pep508(WHEEL_SERIES_FOR_GEOS[geos]))
+    assert len(chosen) == 1, f"Python {python}: {chosen}"
+    return chosen[0]
+
+
+@pytest.mark.parametrize(("python", "geos"), [("3.11", (3, 11)), ("3.13", (3, 13))])
+def test_qpip_requirements_pick_the_wheels_of_the_distributions_geos(python, geos):
+    """requirements.txt (qpip) on Debian 12 and 13: the wheel series that bundles their GEOS."""
+    from packaging.requirements import Requirement as Pep508
+
+    assert _qpip_shapely_requirement(python).specifier == Pep508(WHEEL_SERIES_FOR_GEOS[geos]).specifier
+
+
+@pytest.mark.parametrize("python", ["3.12", "3.14"])
+def test_qpip_requirements_leave_geos_without_a_wheel_to_the_distribution(python):
+    """Ubuntu 24.04 (GEOS 3.12) and Debian sid (GEOS 3.15): no wheel matches, any shapely 2 (apt's) is
+    kept."""
+    requirement = _qpip_shapely_requirement(python)
+    assert requirement.specifier.contains("2.0.3") and requirement.specifier.contains("2.2.0")
 
 
 def test_a_missing_shapely_is_offered_the_wheels_of_qgis_geos_series():
     too_old = Requirement("shapely", "shapely>=2", min_major=99)   # shapely is installed: make it "too old"
     message = missing_message((too_old,), "3.11.1-CAPI-1.17.1")
     assert '"shapely>=2.0,<2.1"' in message and '"shapely>=2"' not in message
+
+
+def test_a_release_that_reports_no_version_is_judged_by_what_it_has(monkeypatch):
+    """Debian sid's shapely 2.2 says "0+unknown"; shapely 1.8 had no top-level get_coordinates."""
+    monkeypatch.setattr(shapely, "__version__", "0+unknown")
+    assert missing_message(GEOMETRY) is None
+    without_the_feature = Requirement("shapely", "shapely>=2", min_major=2,
+                                      since_min_major="no_such_function")
+    assert "too old" in missing_message((without_the_feature,))

@@ -11,7 +11,6 @@ from uavcoverage.plugin.core.export import (
     ExportWaypoint,
     write_kml,
 )
-from uavcoverage.plugin.core.export import kml as kml_module
 
 NS = "{http://www.opengis.net/kml/2.2}"
 TITLE = "Fazenda São João"
@@ -195,7 +194,7 @@ def test_failing_serialiser_leaves_no_file_and_keeps_the_old_one(mission, tmp_pa
     def broken(*args, **kwargs):
         raise RuntimeError("serialiser failed")
 
-    monkeypatch.setattr(kml_module.ET, "tostring", broken)
+    monkeypatch.setattr(ET, "tostring", broken)            # the serialiser write_kml calls
     with pytest.raises(RuntimeError):
         write_kml(mission, tmp_path / name)
     assert list(tmp_path.iterdir()) == []

@@ -15,8 +15,6 @@ from uavcoverage.plugin.core.export import (
     write_mavlink_waypoints,
     write_qgc_plan,
 )
-from uavcoverage.plugin.core.export import qgc_plan as qgc_plan_module
-from uavcoverage.plugin.core.export import records as records_module
 from uavcoverage.plugin.core.export.records import write_atomically
 
 BASE = (-43.123456789, -19.987654321)
@@ -212,7 +210,7 @@ def test_failing_json_serialiser_leaves_no_plan(route, tmp_path, monkeypatch):
     def broken(*args, **kwargs):
         raise TypeError("cannot serialise")
 
-    monkeypatch.setattr(qgc_plan_module.json, "dumps", broken)
+    monkeypatch.setattr(json, "dumps", broken)
     with pytest.raises(TypeError):
         write_qgc_plan(_mission(route), route, tmp_path / "uav2.plan")
     assert list(tmp_path.iterdir()) == []
@@ -222,7 +220,7 @@ def test_failing_rename_is_an_output_error_and_leaves_no_file(route, tmp_path, m
     def refuse(source, target):
         raise PermissionError(13, "Permission denied")
 
-    monkeypatch.setattr(records_module.os, "replace", refuse)
+    monkeypatch.setattr(os, "replace", refuse)
     with pytest.raises(PlanningError) as caught:
         write_mavlink_waypoints(_mission(route), route, tmp_path / "uav2.waypoints")
     assert caught.value.parameter == "OUTPUT"

@@ -1,10 +1,9 @@
 """Eq. 7 setup delays against the worked examples of §3.2, and the fleet's input checks."""
 
 import pytest
+from helpers import MINUTE
 from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
-
-MINUTE = 60.0
 
 
 def test_two_operators_prepare_uavs_in_pairs():

@@ -1,6 +1,6 @@
 """The constructive plan + local search (plugin/core/routing/heuristic/): valid plans, the paper's numbers.
 
-Every plan is turned into a MissionPlan by the hand-built helper of test_milp_paper and checked by
+Every plan is turned into a MissionPlan by the hand-built check_as_plan of helpers and checked by
 the independent validator; expected mission times come from the paper or are worked out here.
 """
 
@@ -10,61 +10,33 @@ from itertools import combinations, pairwise, permutations, product
 
 import numpy as np
 import pytest
-from test_milp_paper import EXAMPLE_BASE, EXAMPLE_ROWS, check_as_plan, example, example_times
+from helpers import (
+    EXAMPLE_BASE,
+    EXAMPLE_ROWS,
+    FIELD_BASE,
+    FIELD_ROWS,
+    MINUTE,
+    as_result,
+    check_as_plan,
+    example,
+    example_times,
+    field_fleet,
+    geometric,
+    legs_between_rows,
+    ragged,
+    rectangle,
+    row_times,
+    rows_flown,
+)
 from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
-from uavcoverage.plugin.core.routing.graph import (
-    EuclideanTransit,
-    end_node,
-    node_points,
-    path_time,
-    start_node,
-    travel_times,
-)
+from uavcoverage.plugin.core.routing.graph import end_node, path_time, start_node
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.heuristic.construction import _start
 from uavcoverage.plugin.core.routing.heuristic.local_search import _LocalSearch
 from uavcoverage.plugin.core.routing.heuristic.times import _Routes, _Times
-from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
 from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
-
-MINUTE = 60.0
-
-
-def as_result(instance, tours) -> RoutingResult:
-    mission = max(instance.land_time(k, tour) for k, tour in enumerate(tours))
-    return RoutingResult(tours, mission, None, "time limit")
-
-
-def rows_flown(tour) -> int:
-    return (len(tour) - 2) // 2 if tour else 0
-
-
-def geometric(rows, base, fleet, avoid_diagonals=True, uav_count=None):
-    times = travel_times(node_points(base, rows), fleet, EuclideanTransit())
-    delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)])
-    batteries = np.array([uav.max_flight_s for uav in fleet.uavs])
-    return times, RoutingInstance(times, delays, batteries, avoid_diagonals, uav_count)
-
-
-def rectangle(count, length=1600.0, spacing=100.0):
-    return tuple(Row(i + 1, (0.0, spacing * (i + 0.5)), (length, spacing * (i + 0.5)), i + 1)
-                 for i in range(count))
-
-
-def ragged(count, seed):
-    """Rows of a random convex-ish area: both ends jittered, so lengths and sides differ."""
-    rng = np.random.default_rng(seed)
-    rows = []
-    for i in range(count):
-        left, right = rng.uniform(0, 300), rng.uniform(900, 1600)
-        rows.append(Row(i + 1, (left, 80.0 * (i + 0.5)), (right, 80.0 * (i + 0.5)), i + 1))
-    return tuple(rows)
-
-
-def legs_between_rows(tour):
-    inner = tour[1:-1]
-    return list(zip(inner[1:-1:2], inner[2::2]))
 
 
 def test_the_setup_time_example_of_the_paper():
@@ -82,7 +54,7 @@ def test_the_setup_time_example_of_the_paper():
 
 
 CASES = {
-    "field, 2 UAVs, 1 operator": (rectangle(9), (-200.0, 450.0), Fleet.uniform(2, 15.0, 1800.0, 1, 480.0)),
+    "field, 2 UAVs, 1 operator": (FIELD_ROWS, FIELD_BASE, field_fleet(2)),
     "20 rows, 4 UAVs, 2 operators": (rectangle(20, 1200.0), (-150.0, 0.0),
                                      Fleet.uniform(4, 15.0, 1800.0, 2, 120.0)),
     "ragged, base inside": (ragged(14, 3), (700.0, 500.0), Fleet.uniform(5, 12.0, 1200.0, 2, 60.0)),
@@ -108,14 +80,6 @@ def test_plans_validate_and_beat_the_plain_block_split(case, avoid_diagonals):
     blocks = contiguous_tours(instance)                                 # the colleague's back-and-forth split
     if blocks is not None and avoid_diagonals:
         assert report.mission_time_s <= as_result(instance, blocks).objective_s + 1e-6
-
-
-def row_times(seconds, uavs=2):
-    """(M, N, N) travel times: rows of the given durations, every other leg free (§3.2's assumption)."""
-    times = np.zeros((uavs, 2 * len(seconds) + 1, 2 * len(seconds) + 1))
-    for r, value in enumerate(seconds, start=1):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = value
-    return times
 
 
 def test_local_search_pairs_rows_that_blocks_cannot():

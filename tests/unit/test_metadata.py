@@ -1,5 +1,8 @@
 """metadata.txt is the single source of the version and the supported QGIS range."""
 
+import re
+
+from helpers import REPO
 from uavcoverage.plugin.metadata import plugin_version, read_metadata
 
 
@@ -10,8 +13,12 @@ def test_metadata_declares_what_qgis_and_the_plugin_repository_need():
     assert all(package in meta["about"] for package in ("shapely", "pyproj", "pulp", "highspy", "qpip"))
 
 
-def test_version_is_read_from_the_file(tmp_path):
+def test_version_is_read_from_the_file(tmp_path, monkeypatch):
     path = tmp_path / "metadata.txt"
     path.write_text("[general]\nname=x\nversion=9.8.7\n", encoding="utf-8")
     assert read_metadata(str(path))["version"] == "9.8.7"
-    assert plugin_version() == read_metadata()["version"]
+    # plugin_version() is the version of the plugin's own metadata.txt (read off the file here, not through
+    # read_metadata), even when the working folder holds another metadata.txt
+    shipped = re.search(r"^version=(\S+)$", (REPO / "metadata.txt").read_text(encoding="utf-8"), re.M)
+    monkeypatch.chdir(tmp_path)
+    assert plugin_version() == shipped.group(1) != "9.8.7"

@@ -5,94 +5,35 @@ validator; expected numbers come from the paper or are recomputed in the test.
 """
 
 from itertools import pairwise
-from math import ceil, hypot
 
 import numpy as np
 import pytest
-from row_shapes import triangle
-from uavcoverage.plugin.core.geometry.rows import Row
-from uavcoverage.plugin.core.mission.fleet import Fleet
-from uavcoverage.plugin.core.mission.plan import (
-    BASE,
-    ROW_END,
-    ROW_START,
-    MissionPlan,
-    RowVisit,
-    UavRoute,
-    Waypoint,
+from helpers import (
+    EXAMPLE_BASE,
+    EXAMPLE_ROWS,
+    FIELD_BASE,
+    FIELD_ROWS,
+    MINUTE,
+    SQUARE,
+    SQUARE_BASE,
+    TWO_FREE_UAVS,
+    check_as_plan,
+    example,
+    example_times,
+    field_fleet,
+    geometric,
+    legs_between_rows,
+    never,
+    row_times,
+    rows_flown,
+    triangle,
 )
-from uavcoverage.plugin.core.mission.validate import validate_plan
-from uavcoverage.plugin.core.routing.graph import EuclideanTransit, node_points, travel_times
 from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
 from uavcoverage.plugin.core.routing.paper_model import contiguous_tours, solve_paper_model
-
-MINUTE = 60.0
-
-
-def never() -> bool:
-    return False
 
 
 def solve(instance, solver="highs", time_limit_s=20.0, **kwargs):
     return solve_paper_model(instance, solver, time_limit_s, 0.0, never, **kwargs)
-
-
-def rows_flown(tour) -> int:
-    return (len(tour) - 2) // 2 if tour else 0
-
-
-def check_as_plan(result, rows, base, fleet, times):
-    """Build the plan of ``result`` by hand (UAV k = slot k, node numbering of §3.1 minus one) and
-    return the validator's report on it, travel times taken from ``times``."""
-    launched = [k for k, tour in enumerate(result.tours) if tour]
-    assert launched == list(range(len(launched))), "UAV k launches only if UAV k − 1 does"
-    points = node_points(base, rows)
-    routes = []
-    for k in launched:
-        tour = result.tours[k]
-        delay = fleet.setup_time_s * ceil((k + 1) / fleet.operators)
-        clock, waypoints, visits = delay, [Waypoint(BASE, base, None, delay)], []
-        for index, (a, b) in enumerate(pairwise(tour)):
-            clock += times[k, a, b]
-            if b == 0:
-                waypoints.append(Waypoint(BASE, base, None, clock))
-                continue
-            row = rows[(b + 1) // 2 - 1]
-            first_of_row = index % 2 == 0
-            kind = ROW_START if first_of_row else ROW_END
-            waypoints.append(Waypoint(kind, tuple(points[b]), row.row_id, clock))
-            if first_of_row:
-                visits.append(RowVisit(row.row_id, b % 2 == 0))
-        length = sum(hypot(q.xy[0] - p.xy[0], q.xy[1] - p.xy[1]) for p, q in pairwise(waypoints))
-        routes.append(UavRoute(k + 1, fleet.uavs[k], k % fleet.operators + 1,
-                               fleet.setup_time_s * (ceil((k + 1) / fleet.operators) - 1), delay,
-                               clock - delay, length, tuple(visits), tuple(waypoints)))
-    plan = MissionPlan(base, tuple(routes), result.status, result.lower_bound_s)
-    node_of = {tuple(p): i for i, p in enumerate(points)}
-
-    def leg_time(route, a, b):
-        return times[route.launch_order - 1, node_of[a.xy], node_of[b.xy]]
-
-    return validate_plan(plan, rows, fleet, leg_time)
-
-
-# §3.2, first example: M = 3, t_s = 10 min, O = 1, 8 rows of 2.5 min, transit negligible.
-EXAMPLE_ROWS = tuple(Row(r, (0.0, 10.0 * r), (100.0, 10.0 * r), r) for r in range(1, 9))
-EXAMPLE_BASE = (-50.0, 0.0)
-
-
-def example_times(uavs: int) -> np.ndarray:
-    times = np.zeros((uavs, 17, 17))
-    for r in range(1, 9):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = 2.5 * MINUTE
-    return times
-
-
-def example(uav_count=None, battery_min=60.0):
-    fleet = Fleet.uniform(3, 1.0, battery_min * MINUTE, 1, 10 * MINUTE)
-    delays = np.array([fleet.setup_delay(k) for k in (1, 2, 3)])
-    batteries = np.full(3, battery_min * MINUTE)
-    return fleet, RoutingInstance(example_times(3), delays, batteries, uav_count=uav_count)
 
 
 @pytest.mark.parametrize("solver", ["highs", "cbc"])
@@ -153,31 +94,22 @@ def test_a_battery_shorter_than_any_row_is_infeasible():
     assert (result.objective_s, result.lower_bound_s) == (None, None)
 
 
-def geometric(rows, base, uavs, **options):
-    fleet = Fleet.uniform(uavs, 10.0, 3600.0, uavs, 0.0)
-    times = travel_times(node_points(base, rows), fleet, EuclideanTransit())
-    return fleet, times, RoutingInstance(times, np.zeros(uavs), np.full(uavs, 3600.0), **options)
-
-
 def traversed(tours, position: int) -> bool:
     row = {2 * position - 1, 2 * position}
     return any({a, b} == row for tour in tours for a, b in pairwise(tour))
 
 
-# Fig. 6: two UAVs, a square area (4 rows of 400 m, 100 m apart), no setup time
-SQUARE = tuple(Row(i + 1, (0.0, 50.0 + 100 * i), (400.0, 50.0 + 100 * i), i + 1) for i in range(4))
-SQUARE_BASE = (200.0, -100.0)
-
-
 def test_row_constraint_makes_the_solution_a_coverage():
-    fleet, times, instance = geometric(SQUARE, SQUARE_BASE, 2, avoid_diagonals=False)
+    # Fig. 6: two UAVs, a square area (4 rows of 400 m, 100 m apart), no setup time
+    fleet = TWO_FREE_UAVS
+    times, instance = geometric(SQUARE, SQUARE_BASE, fleet, avoid_diagonals=False)
     covering = solve(instance)
     assert covering.status == "optimal"
     assert all(traversed(covering.tours, p) for p in range(1, 5))          # Fig. 6b
     report = check_as_plan(covering, SQUARE, SQUARE_BASE, fleet, times)
     assert report.ok, report.problems
 
-    _, _, without = geometric(SQUARE, SQUARE_BASE, 2, avoid_diagonals=False, enforce_row_traversal=False)
+    _, without = geometric(SQUARE, SQUARE_BASE, fleet, avoid_diagonals=False, enforce_row_traversal=False)
     mtsp = solve(without)                                                   # Fig. 6a: an mTSP tour
     assert mtsp.status == "optimal"
     assert mtsp.objective_s < covering.objective_s - 1.0
@@ -185,28 +117,22 @@ def test_row_constraint_makes_the_solution_a_coverage():
     assert not check_as_plan(mtsp, SQUARE, SQUARE_BASE, fleet, times).ok
 
 
-def between_rows_legs(tour):
-    """(exit, entry) node pairs of the legs from one row to the next."""
-    inner = tour[1:-1]
-    return list(zip(inner[1:-1:2], inner[2::2]))
-
-
 def test_diagonal_constraints_keep_transits_on_one_side():
     # Fig. 7: two UAVs over a triangle, base beside its right corner, no setup time
-    rows, base = triangle(5), (650.0, 150.0)
-    fleet, times, with_13_14 = geometric(rows, base, 2, avoid_diagonals=True)
+    rows, base, fleet = triangle(5), (650.0, 150.0), TWO_FREE_UAVS
+    times, with_13_14 = geometric(rows, base, fleet, avoid_diagonals=True)
     constrained = solve(with_13_14)
     assert constrained.status == "optimal"
-    legs = [leg for tour in constrained.tours for leg in between_rows_legs(tour)]
+    legs = [leg for tour in constrained.tours for leg in legs_between_rows(tour)]
     assert legs and all(a % 2 == b % 2 for a, b in legs)                   # start→start or end→end
     report = check_as_plan(constrained, rows, base, fleet, times)
     assert report.ok, report.problems
 
-    _, _, free = geometric(rows, base, 2, avoid_diagonals=False)
+    _, free = geometric(rows, base, fleet, avoid_diagonals=False)
     unconstrained = solve(free)
     assert unconstrained.status == "optimal"
     assert constrained.objective_s >= unconstrained.objective_s - 1e-6    # never shorter (7.26 vs 7.11 min)
-    legs = [leg for tour in unconstrained.tours for leg in between_rows_legs(tour)]
+    legs = [leg for tour in unconstrained.tours for leg in legs_between_rows(tour)]
     crossing = [(a, b) for a, b in legs if a % 2 != b % 2]
     assert crossing and unconstrained.objective_s < constrained.objective_s  # here the diagonal pays off
     assert check_as_plan(unconstrained, rows, base, fleet, times).ok
@@ -215,12 +141,9 @@ def test_diagonal_constraints_keep_transits_on_one_side():
 @pytest.mark.parametrize("solver", ["highs", "cbc"])
 def test_a_cut_search_is_reported_as_time_limit(solver):
     # the field test of §5 with three UAVs: proving optimality takes far more than half a second
-    rows = tuple(Row(i + 1, (0.0, 50.0 + 100 * i), (1600.0, 50.0 + 100 * i), i + 1) for i in range(9))
-    base = (-200.0, 450.0)
-    fleet = Fleet.uniform(3, 15.0, 30 * MINUTE, 1, 8 * MINUTE)
-    times = travel_times(node_points(base, rows), fleet, EuclideanTransit())
-    delays = np.array([fleet.setup_delay(k) for k in (1, 2, 3)])
-    result = solve(RoutingInstance(times, delays, np.full(3, 30 * MINUTE)), solver, time_limit_s=0.5)
+    rows, base, fleet = FIELD_ROWS, FIELD_BASE, field_fleet(3)
+    times, instance = geometric(rows, base, fleet)
+    result = solve(instance, solver, time_limit_s=0.5)
     assert result.status == "time limit"            # the start solution is always there, never "optimal"
     if result.lower_bound_s is not None:
         assert result.gap > 0 and result.lower_bound_s < result.objective_s
@@ -234,7 +157,7 @@ def test_the_start_solution_flies_blocks_of_rows_back_and_forth():
     # blocks of consecutive rows: 6 then 2 is the best split (25 min), UAV 3 stays home
     assert [rows_flown(tour) for tour in tours] == [6, 2, 0]
     for tour in tours[:2]:
-        legs = between_rows_legs(tour)
+        legs = legs_between_rows(tour)
         assert all(a % 2 == b % 2 for a, b in legs)                       # eqs. 13–14 hold
         assert [(a + 1) // 2 for a in tour[1:-1:2]] == sorted((a + 1) // 2 for a in tour[1:-1:2])
     start = RoutingResult(tours, 25 * MINUTE, None, "time limit")
@@ -245,10 +168,7 @@ def test_the_start_solution_flies_blocks_of_rows_back_and_forth():
 
 def test_no_start_solution_when_no_block_split_fits_the_batteries():
     # rows of 500, 500, 400, 400 s and two 900 s batteries: only {500, 400} + {500, 400} fits
-    times = np.zeros((2, 9, 9))
-    for r, seconds in enumerate((500.0, 500.0, 400.0, 400.0), start=1):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = seconds
-    instance = RoutingInstance(times, np.zeros(2), np.full(2, 900.0))
+    instance = RoutingInstance(row_times((500.0, 500.0, 400.0, 400.0)), np.zeros(2), np.full(2, 900.0))
     assert contiguous_tours(instance) is None
     result = solve(instance)
     assert result.status == "optimal" and result.objective_s == pytest.approx(900.0)

@@ -1,19 +1,13 @@
-"""Re-solving the latest UAV's region exactly (plugin/core/region_search.py), against brute force."""
+"""Re-solving the latest UAV's region exactly (plugin/core/routing/region_search.py), against brute force."""
 
 import time
 
 import numpy as np
 import pytest
-from test_bounds import brute_force_optimum
-from test_heuristic import as_result, geometric, ragged
-from test_milp_paper import check_as_plan
+from helpers import as_result, brute_force_optimum, check_as_plan, geometric, never, ragged
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.routing.graph import end_node, start_node
 from uavcoverage.plugin.core.routing.region_search import improve_regions
-
-
-def never() -> bool:
-    return False
 
 
 def interleaved(rows: int, uavs: int) -> tuple[tuple[int, ...], ...]:

@@ -8,8 +8,20 @@ from math import ceil, hypot
 
 import numpy as np
 import pytest
-from recording import RecordingProgress
-from row_shapes import triangle
+from helpers import (
+    EXAMPLE_BASE,
+    EXAMPLE_FLEET,
+    EXAMPLE_ROWS,
+    FIELD_BASE,
+    FIELD_ROWS,
+    MINUTE,
+    RecordingProgress,
+    example_times,
+    field_fleet,
+    rectangle,
+    row_times,
+    triangle,
+)
 from uavcoverage.plugin.core import planner as solve_module
 from uavcoverage.plugin.core.errors import (
     InfeasibleMission,
@@ -22,14 +34,6 @@ from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.routing.instance import RoutingInstance, RoutingResult
 from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
-
-MINUTE = 60.0
-
-
-def rows_across(count: int, length: float, spacing: float) -> tuple[Row, ...]:
-    """Rows along x, ``spacing`` apart, the first half a spacing above y = 0 (eq. 4)."""
-    return tuple(Row(i + 1, (0.0, spacing * (i + 0.5)), (length, spacing * (i + 0.5)), i + 1)
-                 for i in range(count))
 
 
 def node_of(waypoint, rows) -> int:
@@ -53,23 +57,11 @@ def checked(plan, rows, fleet, times=None):
     return report
 
 
-# §3.2: M = 3, t_s = 10 min, O = 1, 8 rows of 2.5 min, transit negligible
-EXAMPLE_ROWS = rows_across(8, 100.0, 10.0)
-EXAMPLE_FLEET = Fleet.uniform(3, 1.0, 60 * MINUTE, 1, 10 * MINUTE)
-
-
-def example_times() -> np.ndarray:
-    times = np.zeros((3, 17, 17))
-    for r in range(1, 9):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = 2.5 * MINUTE
-    return times
-
-
 @pytest.mark.parametrize("balancing", ["iterative", "none", "weighted_count", "weighted_mean"])
 def test_setup_time_example(balancing):
     times = example_times()
     options = SolveOptions(balancing=balancing, time_limit_s=20)
-    plan = plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, options, times=times)
+    plan = plan_mission(EXAMPLE_ROWS, EXAMPLE_BASE, EXAMPLE_FLEET, options, times=times)
     checked(plan, EXAMPLE_ROWS, EXAMPLE_FLEET, times)
     assert plan.status == "optimal"
     assert plan.mission_time_s == pytest.approx(25 * MINUTE)
@@ -79,20 +71,11 @@ def test_setup_time_example(balancing):
 
 def test_setup_time_example_forced_to_three_uavs():
     times = example_times()
-    plan = plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(uav_count=3, time_limit_s=20),
+    plan = plan_mission(EXAMPLE_ROWS, EXAMPLE_BASE, EXAMPLE_FLEET, SolveOptions(uav_count=3, time_limit_s=20),
                         times=times)
     checked(plan, EXAMPLE_ROWS, EXAMPLE_FLEET, times)
     assert plan.uavs_used == 3
     assert plan.mission_time_s == pytest.approx(32.5 * MINUTE)
-
-
-# §5: 9 rows of 1600 m, 100 m apart, base 200 m beside the area, 15 m/s, t_s = 8 min, O = 1, 30 min battery
-FIELD_ROWS = rows_across(9, 1600.0, 100.0)
-FIELD_BASE = (-200.0, 450.0)
-
-
-def field_fleet(uavs: int) -> Fleet:
-    return Fleet.uniform(uavs, 15.0, 30 * MINUTE, 1, 8 * MINUTE)
 
 
 def test_field_test_with_one_uav():
@@ -163,14 +146,14 @@ def test_lowering_the_battery_launches_more_uavs():
 
 @pytest.mark.parametrize("base", [(800.0, 450.0), (6000.0, -4000.0)], ids=["inside", "far"])
 def test_base_inside_or_far_from_the_area(base):
-    rows, fleet = rows_across(4, 1600.0, 100.0), Fleet.uniform(2, 15.0, 60 * MINUTE, 2, 2 * MINUTE)
+    rows, fleet = rectangle(4, 1600.0, 100.0), Fleet.uniform(2, 15.0, 60 * MINUTE, 2, 2 * MINUTE)
     plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=10))
     checked(plan, rows, fleet)
     assert all(route.waypoints[0].xy == base == route.waypoints[-1].xy for route in plan.routes)
 
 
 def test_a_mixed_fleet_launches_in_table_order():
-    rows = rows_across(4, 800.0, 100.0)
+    rows = rectangle(4, 800.0, 100.0)
     fleet = Fleet((Uav("Fast", 20.0, 40 * MINUTE), Uav("Slow", 10.0, 40 * MINUTE)), 1, 2 * MINUTE)
     plan = plan_mission(rows, (-100.0, 0.0), fleet, SolveOptions(time_limit_s=10))
     checked(plan, rows, fleet)                  # flight times recomputed with each UAV's own speed
@@ -179,7 +162,7 @@ def test_a_mixed_fleet_launches_in_table_order():
 
 def test_progress_is_reported_in_order_and_ends_complete():
     recorder = RecordingProgress()
-    plan = plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(time_limit_s=20), recorder,
+    plan = plan_mission(EXAMPLE_ROWS, EXAMPLE_BASE, EXAMPLE_FLEET, SolveOptions(time_limit_s=20), recorder,
                         times=example_times())
     assert plan.uavs_used == 2
     assert recorder.fractions == sorted(recorder.fractions)
@@ -187,7 +170,7 @@ def test_progress_is_reported_in_order_and_ends_complete():
 
 
 def test_a_row_longer_than_any_battery_is_named_with_both_figures():
-    rows = (*rows_across(2, 1600.0, 100.0), Row(7, (0.0, 250.0), (9000.0, 250.0), 3))
+    rows = (*rectangle(2, 1600.0, 100.0), Row(7, (0.0, 250.0), (9000.0, 250.0), 3))
     fleet = Fleet.uniform(2, 15.0, 10 * MINUTE, 1, 0.0)
     base = (-200.0, 0.0)
     with pytest.raises(InfeasibleMission) as caught:
@@ -199,22 +182,17 @@ def test_a_row_longer_than_any_battery_is_named_with_both_figures():
 
 
 def test_too_little_battery_in_total_says_how_many_uavs_are_needed():
-    times = np.zeros((2, 21, 21))
-    for r in range(1, 11):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = 400.0
+    times = row_times([400.0] * 10)
     fleet = Fleet.uniform(2, 1.0, 900.0, 1, 0.0)
     with pytest.raises(InfeasibleMission) as caught:
-        plan_mission(rows_across(10, 100.0, 10.0), (0.0, 0.0), fleet, times=times)
+        plan_mission(rectangle(10, 100.0, 10.0), (0.0, 0.0), fleet, times=times)
     # 10 rows × 400 s = 4000 s of flight, 900 s per battery: ceil(4000 / 900) = 5 UAVs
     assert caught.value.parameter == "MAX_UAVS"
     assert "at least 5 UAVs" in str(caught.value) and "MAX_UAVS is 2" in str(caught.value)
 
 
 def packing(row_seconds):
-    times = np.zeros((2, 2 * len(row_seconds) + 1, 2 * len(row_seconds) + 1))
-    for r, seconds in enumerate(row_seconds, start=1):
-        times[:, 2 * r - 1, 2 * r] = times[:, 2 * r, 2 * r - 1] = seconds
-    return rows_across(len(row_seconds), 100.0, 10.0), times
+    return rectangle(len(row_seconds), 100.0, 10.0), row_times(row_seconds)
 
 
 def test_batteries_that_cannot_share_the_rows_are_proven_infeasible():
@@ -240,7 +218,7 @@ def test_no_plan_within_the_time_limit_says_raise_time_limit(monkeypatch):
 
     monkeypatch.setattr(solve_module, "solve_paper_model", nothing_found)
     with pytest.raises(PlanningError) as caught:
-        plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET,
+        plan_mission(EXAMPLE_ROWS, EXAMPLE_BASE, EXAMPLE_FLEET,
                      SolveOptions(time_limit_s=7, formulation="paper"), times=example_times())
     assert caught.value.parameter == "TIME_LIMIT"
     assert "7 s" in str(caught.value) and "raise TIME_LIMIT" in str(caught.value)
@@ -250,7 +228,7 @@ def test_no_plan_within_the_time_limit_says_raise_time_limit(monkeypatch):
 def test_a_uav_count_beyond_the_uavs_or_the_rows_is_a_callers_error(rows, count):
     """uav_count is a Python-only option (no algorithm offers it): a plain ValueError, no parameter named."""
     with pytest.raises(ValueError, match=f"uav_count must be from 1 to {min(len(rows), EXAMPLE_FLEET.size)}"):
-        plan_mission(rows, (-50.0, 0.0), EXAMPLE_FLEET, SolveOptions(uav_count=count))
+        plan_mission(rows, EXAMPLE_BASE, EXAMPLE_FLEET, SolveOptions(uav_count=count))
 
 
 @pytest.mark.parametrize(("rows", "options", "parameter"), [
@@ -262,7 +240,7 @@ def test_a_uav_count_beyond_the_uavs_or_the_rows_is_a_callers_error(rows, count)
 ])
 def test_bad_requests_name_the_parameter(rows, options, parameter):
     with pytest.raises(PlanningError) as caught:
-        plan_mission(rows, (-50.0, 0.0), EXAMPLE_FLEET, options)
+        plan_mission(rows, EXAMPLE_BASE, EXAMPLE_FLEET, options)
     assert caught.value.parameter == parameter
 
 
@@ -315,4 +293,4 @@ def test_a_cancel_before_the_start_solves_nothing():
     progress = CancelLater(0.0)
     progress.event.set()
     with pytest.raises(SolveCancelled):
-        plan_mission(EXAMPLE_ROWS, (-50.0, 0.0), EXAMPLE_FLEET, progress=progress, times=example_times())
+        plan_mission(EXAMPLE_ROWS, EXAMPLE_BASE, EXAMPLE_FLEET, progress=progress, times=example_times())

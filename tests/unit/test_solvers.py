@@ -13,14 +13,11 @@ import numpy as np
 import pulp
 import pytest
 import uavcoverage
+from helpers import never
 from uavcoverage.plugin.core.errors import PlanningError, SolveCancelled
 from uavcoverage.plugin.core.routing import backends as solvers
 
 SOLVER_NAMES = ["highs", "cbc"]
-
-
-def never() -> bool:
-    return False
 
 
 def variable(problem, name, low=None, up=None, category=pulp.LpContinuous):

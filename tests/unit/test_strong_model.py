@@ -1,8 +1,8 @@
 """The strong formulation: the solver pipeline (plugin/core/routing/pipeline.py) and its MILP
 (plugin/core/routing/strong_model.py), and the FORMULATION option of plan_mission.
 
-Optima are checked against brute force (test_bounds) and against the paper's own model (eqs. 5–16
-without added inequalities) wherever that one proves optimality; every plan is validated.
+Optima are checked against brute force (helpers.brute_force_optimum) and against the paper's own model
+(eqs. 5–16 without added inequalities) wherever that one proves optimality; every plan is validated.
 """
 
 from itertools import pairwise
@@ -10,10 +10,20 @@ from math import inf
 
 import numpy as np
 import pytest
-from recording import RecordingProgress
-from test_bounds import SMALL, brute_force_optimum
-from test_heuristic import as_result, geometric, ragged, rectangle
-from test_milp_paper import check_as_plan
+from helpers import (
+    SMALL,
+    SQUARE,
+    SQUARE_BASE,
+    TWO_FREE_UAVS,
+    RecordingProgress,
+    as_result,
+    brute_force_optimum,
+    check_as_plan,
+    geometric,
+    never,
+    ragged,
+    rectangle,
+)
 from uavcoverage.plugin.core import planner as solve_module
 from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.mission.fleet import Fleet
@@ -27,10 +37,6 @@ from uavcoverage.plugin.core.routing.instance import NO_SOLUTION
 from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
 from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
 from uavcoverage.plugin.core.routing.strong_model import canonical_tours
-
-
-def never() -> bool:
-    return False
 
 
 def strong(instance, time_limit_s=20.0, **kwargs):
@@ -49,9 +55,10 @@ def milp_only(monkeypatch):
 
 
 @pytest.fixture(params=["partition", "milp"])
-def either_path(request, monkeypatch):
+def either_path(request):
+    """Each test twice: the whole pipeline, then without its set-partitioning step (:func:`milp_only`)."""
     if request.param == "milp":
-        monkeypatch.setattr(pipeline, "solve_by_partition", lambda *args, **kwargs: None)
+        request.getfixturevalue("milp_only")
     return request.param
 
 
@@ -69,10 +76,8 @@ def test_the_optimum_is_the_brute_force_one(case, avoid_diagonals, either_path):
 
 
 PAPER_CASES = {
-    "square, 2 UAVs, no diagonals": (rectangle(4, 400.0), (200.0, -100.0),
-                                     Fleet.uniform(2, 10.0, 3600.0, 2, 0.0), True),
-    "square, 2 UAVs, diagonals": (rectangle(4, 400.0), (200.0, -100.0),
-                                  Fleet.uniform(2, 10.0, 3600.0, 2, 0.0), False),
+    "square, 2 UAVs, no diagonals": (SQUARE, SQUARE_BASE, TWO_FREE_UAVS, True),
+    "square, 2 UAVs, diagonals": (SQUARE, SQUARE_BASE, TWO_FREE_UAVS, False),
     "strip, one operator": (rectangle(4, 1600.0), (-200.0, 200.0),
                             Fleet.uniform(3, 15.0, 1800.0, 1, 120.0), True),
     "ragged, two operators": (ragged(4, 9), (600.0, -100.0), Fleet.uniform(3, 12.0, 1200.0, 2, 60.0), True),

@@ -1,6 +1,7 @@
-"""Tours over every set of rows (plugin/core/subset_tours.py) and the exact set partitioning over them
-(plugin/core/tour_partition.py), checked against brute force: every order and direction of every set,
-every split of the rows among the UAVs (test_bounds), none of which shares code with the planner.
+"""Tours over every set of rows (plugin/core/routing/held_karp.py) and the exact set partitioning over
+them (plugin/core/routing/set_partition.py), checked against brute force: every order and direction of
+every set, every split of the rows among the UAVs (helpers.best_tour, helpers.brute_force_optimum), none
+of which shares code with the planner.
 """
 
 from itertools import combinations
@@ -8,9 +9,18 @@ from math import inf
 
 import numpy as np
 import pytest
-from test_bounds import SMALL, best_tour, brute_force_optimum
-from test_heuristic import as_result, geometric, ragged, rectangle
-from test_milp_paper import check_as_plan
+from helpers import (
+    SMALL,
+    as_result,
+    best_tour,
+    brute_force_optimum,
+    check_as_plan,
+    geometric,
+    never,
+    ragged,
+    rectangle,
+    row_times,
+)
 from uavcoverage.plugin.core.errors import SolveCancelled
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.routing import pipeline
@@ -20,10 +30,6 @@ from uavcoverage.plugin.core.routing.held_karp import TooManyTours, quickest_tou
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.instance import RoutingInstance
 from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
-
-
-def never() -> bool:
-    return False
 
 
 def partition(instance, known=None, time_limit_s=20.0):
@@ -105,10 +111,7 @@ def test_a_known_optimal_plan_is_proven_optimal_and_kept():
 
 def test_without_a_plan_an_impossible_mission_is_proven_infeasible():
     # three rows of 500 s, two UAVs with 900 s of battery: each can fly one row at most
-    times = np.zeros((2, 7, 7))
-    for r in range(3):
-        times[:, 2 * r + 1, 2 * r + 2] = times[:, 2 * r + 2, 2 * r + 1] = 500.0
-    instance = RoutingInstance(times, np.zeros(2), np.full(2, 900.0))
+    instance = RoutingInstance(row_times([500.0] * 3), np.zeros(2), np.full(2, 900.0))
     assert brute_force_optimum(instance) == inf
     assert partition(instance).status == "infeasible"
 
@@ -168,20 +171,18 @@ def test_sets_that_cannot_cover_every_row_prove_the_known_plan_without_a_master(
 
 
 def test_a_row_no_uav_can_fly_proves_infeasibility_without_a_master(monkeypatch):
-    times = np.zeros((2, 5, 5))                          # row 2 alone takes 1000 s, the batteries allow 900
-    for r, seconds in enumerate((100.0, 1000.0)):
-        times[:, 2 * r + 1, 2 * r + 2] = times[:, 2 * r + 2, 2 * r + 1] = seconds
-    instance = RoutingInstance(times, np.zeros(2), np.full(2, 900.0))
+    # row 2 alone takes 1000 s, the batteries allow 900
+    instance = RoutingInstance(row_times([100.0, 1000.0]), np.zeros(2), np.full(2, 900.0))
     refuse_to_build(monkeypatch)
     assert partition(instance).status == "infeasible"
 
 
-def test_the_strong_model_proves_twelve_rows_and_four_uavs_by_partition(monkeypatch):
-    # 12 rows, 4 UAVs, 2 operators: beyond brute force; the MILP must not be needed
+def test_the_strong_model_proves_twelve_rows_and_four_uavs_by_partition():
+    # 12 rows, 4 UAVs, 2 operators: beyond brute force; the MILP must not be needed (max_legs=0: no
+    # model is small enough to be handed to it, so only the stages before it can prove optimality)
     rows, base, fleet = ragged(12, 21), (500.0, -200.0), Fleet.uniform(4, 12.0, 1500.0, 2, 90.0)
     times, instance = geometric(rows, base, fleet)
-    monkeypatch.setattr(pipeline, "solve_strong_milp", None)
-    result = solve_by_pipeline(instance, PipelineSettings("highs", 0.0, never), 30.0)
+    result = solve_by_pipeline(instance, PipelineSettings("highs", 0.0, never, max_legs=0), 30.0)
     assert result.status == "optimal" and result.gap == pytest.approx(0.0, abs=1e-9)
     assert result.objective_s <= as_result(instance, heuristic_tours(instance)).objective_s + 1e-9
     report = check_as_plan(result, rows, base, fleet, times)

@@ -1,18 +1,14 @@
 """The .ts catalogue follows the code, and the Portuguese one is really translated."""
 
-import importlib.util
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
+from helpers import REPO, load_script
+
 TS = REPO / "i18n" / "uavcoverage_pt_BR.ts"
 
 
 def _update_ts():
-    spec = importlib.util.spec_from_file_location("update_ts", REPO / "scripts" / "update_ts.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("update_ts")
 
 
 def test_extraction_finds_core_and_processing_strings():

@@ -154,7 +154,9 @@ def test_a_lower_bound_above_the_mission_time_is_reported():
 
 def test_the_gap_follows_from_the_mission_time_and_the_bound():
     plan = good_plan()
-    assert plan.gap == pytest.approx((plan.mission_time_s - plan.lower_bound_s) / plan.mission_time_s)
+    # good_plan's bound is 99 % of its mission time: (V − 0.99·V) / V, relative to the plan, not the bound
+    assert plan.gap == pytest.approx(0.01, rel=1e-9)
+    assert replace(plan, lower_bound_s=plan.mission_time_s).gap == pytest.approx(0.0, abs=1e-12)
     assert replace(plan, lower_bound_s=None).gap is None
 
 
