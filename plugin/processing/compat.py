@@ -56,3 +56,15 @@ else:
     FIELD_INT = QVariant.Int
     FIELD_DOUBLE = QVariant.Double
     FIELD_STRING = QVariant.String
+
+
+def save_default_style(layer, name: str, description: str) -> str:
+    """Save ``layer``'s current style as the default inside its own database: "" when saved, else why not.
+
+    ``saveStyleToDatabase`` is deprecated from 3.44, whose ``saveStyleToDatabaseV2`` 3.22 lacks.
+    """
+    save_v2 = getattr(layer, "saveStyleToDatabaseV2", None)
+    if save_v2 is not None:
+        _saved, error = save_v2(name, description, True, "")
+        return error
+    return layer.saveStyleToDatabase(name, description, True, "")

@@ -16,9 +16,8 @@ from qgis.PyQt.QtGui import QColor
 def render_layers(layers, path: str, width: int = 1200, height: int = 900, margin: float = 0.08,
                   background: str = "#3b4a3f") -> None:
     """Render ``layers`` (top first) to a PNG at ``path``, framed on their joint extent."""
-    extent = QgsRectangle()
-    extent.setMinimal()
-    for layer in layers:
+    extent = QgsRectangle(layers[0].extent())
+    for layer in layers[1:]:
         extent.combineExtentWith(layer.extent())
     extent.scale(1.0 + 2 * margin)
     settings = QgsMapSettings()

@@ -10,6 +10,8 @@ from typing import ClassVar
 
 from qgis.core import QgsProcessingLayerPostProcessorInterface, QgsProcessingUtils, QgsVectorLayer
 
+from .compat import save_default_style
+
 STYLE_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                          "resources", "styles")
 
@@ -56,6 +58,6 @@ def embed_default_styles(context, styled: dict[str, str], feedback=None) -> None
         if not isinstance(layer, QgsVectorLayer) or not layer.isValid():
             continue
         message, ok = layer.loadNamedStyle(style_path(name))
-        error = layer.saveStyleToDatabase(name, "UAV Coverage Planner", True, "") if ok else message
+        error = save_default_style(layer, name, "UAV Coverage Planner") if ok else message
         if error and feedback is not None:
             feedback.pushWarning(f"{name}: {error}")

@@ -65,8 +65,8 @@ def test_missing_python_packages_are_named_in_plain_words(tmp_path, sample_field
     assert "uavcoverage:planmission" in bare.run("list").stdout      # the provider still loads
     done = bare.run("run", "uavcoverage:planmission", f"--INPUT={sample_field}", *PAPER_CAMERA,
                     "--BASE=-44.2087556,-19.4784191 [EPSG:4326]",
-                    *(f"--{key}={tmp_path / key.lower()}.gpkg" for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS",
-                                                                         "OUTPUT_ROWS")), check=False)
+                    *(f"--{key}={tmp_path / key.lower()}.gpkg"
+                      for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")), check=False)
     text = done.stdout + done.stderr
     assert done.returncode != 0
     assert "pulp is not installed" in text and '"pulp>=2.8,<4"' in text
