@@ -93,10 +93,12 @@ def test_kml_written_in_the_same_run_matches_the_waypoints(sample_plan):
 
 
 def test_toolbox_loading_styles_the_layers(plugin, sample_field, sample_base_layer, qgis_new_project,
-                                           qgis_iface, monkeypatch):
-    # QGIS 3.44's result loading hands iface.layerTreeView() to C++: pytest-qgis's mock gives a MagicMock,
-    # which it refuses; a desktop without a layer tree panel gives None.
-    monkeypatch.setattr(qgis_iface, "layerTreeView", lambda: None)
+                                           monkeypatch):
+    # QGIS 3.40+ loads results into iface.layerTreeView() when there is an iface (3.44 hands it to C++,
+    # which refuses pytest-qgis's MagicMock); with none it loads them into the project, as a script does.
+    from processing.gui import Postprocessing
+
+    monkeypatch.setattr(Postprocessing, "iface", None, raising=False)
     params = {"INPUT": sample_field, "BASE": base_text(sample_base_layer), **PAPER_CAMERA, **FLEET,
               "TIME_LIMIT": 10, "OUTPUT_ROUTES": "TEMPORARY_OUTPUT", "OUTPUT_WAYPOINTS": "TEMPORARY_OUTPUT",
               "OUTPUT_ROWS": "TEMPORARY_OUTPUT", "OUTPUT_SCHEDULE": "TEMPORARY_OUTPUT"}
