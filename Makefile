@@ -10,7 +10,7 @@ LRELEASE := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease /usr/lib/qt6/bin/lr
 VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 
 .PHONY: setup demo test test-unit test-qgis test-cli test-matrix lint package translations changelog clean \
-	bench bench-quick
+	bench bench-setup bench-quick
 
 setup:
 	@scripts/setup.sh
@@ -63,11 +63,16 @@ changelog:
 package: translations
 	$(PY) scripts/package.py dist/uavcoverage-$(VERSION).zip
 
-bench: setup
+# OR-Tools, the bench's baseline, is a bench-only dependency (bench/requirements.txt), installed on demand.
+bench-setup: setup
+	@$(PY) -c "import ortools" 2>/dev/null || $(PY) -m pip install -q --disable-pip-version-check \
+		-r bench/requirements.txt $$($(PY) -c "import numpy; print('numpy<2' if numpy.__version__ < '2' else '')")
+
+bench: bench-setup
 	$(PY) bench/run.py
 
-bench-quick: setup
-	$(PY) bench/run.py --quick
+bench-quick: bench-setup
+	$(PY) bench/run.py --quick --time-limit 8
 
 clean:
 	rm -rf .build dist demo-output .pytest_cache .qgis-settings .hypothesis i18n/*.qm
