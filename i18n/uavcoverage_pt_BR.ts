@@ -824,6 +824,14 @@
       <translation>Linha {row} de FLEET: speed_ms e max_flight_min devem ser números.</translation>
     </message>
     <message>
+      <source>{name} must be one of {names} (or its number, 0 to {last}); it is "{value}".</source>
+      <translation>{name} deve ser um de {names} (ou o seu número, de 0 a {last}); é "{value}".</translation>
+    </message>
+    <message>
+      <source>Scripts may give the name instead of the number: {names}.</source>
+      <translation>Scripts podem dar o nome em vez do número: {names}.</translation>
+    </message>
+    <message>
       <source>UAV Coverage Planner</source>
       <translation>UAV Coverage Planner</translation>
     </message>

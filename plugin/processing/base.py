@@ -18,6 +18,7 @@ from ..core.errors import PlanningError, SolveCancelled
 from ..core.i18n import tr
 from ..dependencies import GEOMETRY, refusal_message
 from .compat import FLAG_ADVANCED
+from .named_enum import NamedEnumParameter
 from .styling import attach_post_processors, embed_default_styles
 
 ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
@@ -98,8 +99,12 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         return (False, refusal) if refusal else (True, "")
 
     def checkParameterValues(self, parameters, context):
-        """Out-of-range numbers get a message naming the parameter and the allowed range."""
+        """Out-of-range numbers and unknown options get a message naming the parameter and what it takes."""
         for param in self.parameterDefinitions():
+            if isinstance(param, NamedEnumParameter) and param.name() in parameters:
+                refusal = param.refusal(parameters[param.name()])
+                if refusal:
+                    return False, refusal
             if (not isinstance(param, QgsProcessingParameterNumber)
                     or parameters.get(param.name()) in (None, "")):
                 continue
@@ -117,6 +122,8 @@ class UavAlgorithm(QgsProcessingAlgorithm):
 
     def add(self, param, help_text: str, advanced: bool = False):
         """Add ``param`` with its help text (shown in the dialog and in ``qgis_process help``)."""
+        if isinstance(param, NamedEnumParameter):
+            help_text = f"{help_text} {param.names_help()}"
         param.setHelp(help_text)
         if advanced:
             param.setFlags(param.flags() | FLAG_ADVANCED)

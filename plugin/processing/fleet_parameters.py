@@ -2,16 +2,17 @@
 
 from qgis.core import (
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterNumber,
 )
 
+from ..core.choices import BALANCING, FORMULATIONS, MILP_SOLVERS
 from ..core.errors import PlanningError
 from ..core.i18n import tr
 from ..core.mission.fleet import Fleet, Uav
 from ..core.units import seconds
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_TABLE
+from .named_enum import NamedEnumParameter
 
 FLEET_COLUMNS = ("name", "speed_ms", "max_flight_min")
 
@@ -39,17 +40,17 @@ def add_fleet_parameters(alg) -> None:
                                           True),
             tr("Constraints 13–14: after a row, a UAV goes on to a row end on the same side (or home), never "
                "diagonally across the area, so photos are all taken flying along rows."))
-    alg.add(QgsProcessingParameterEnum("BALANCING", tr("Route balancing"), [
+    alg.add(NamedEnumParameter("BALANCING", tr("Route balancing"), [
         tr("Iterative: every UAV's route optimal (the paper's second strategy)"),
         tr("None: only the longest route is optimised"),
         tr("Weighted: mission time + ρ·(UAVs used)"),
-        tr("Weighted: mission time + ρ·(mean UAV time)")], defaultValue=0),
+        tr("Weighted: mission time + ρ·(mean UAV time)")], BALANCING, defaultValue=0),
             tr("Iterative fixes the longest route, removes its UAV and rows and solves again for the rest, "
                "so no UAV flies useless detours (§3.2). The weighted objectives are the paper's first "
                "strategy."))
-    alg.add(QgsProcessingParameterEnum("FORMULATION", tr("MILP formulation"), [
+    alg.add(NamedEnumParameter("FORMULATION", tr("MILP formulation"), [
         tr("Strong: fast plan, exact set partitioning, proven bounds (default)"),
-        tr("Paper: eqs. 5–16 exactly as published")], defaultValue=0),
+        tr("Paper: eqs. 5–16 exactly as published")], FORMULATIONS, defaultValue=0),
             tr("Strong starts from a fast constructive plan improved by local search and a lower bound from "
                "the setup and work structure, then lists every set of rows a UAV could fly in a better plan, "
                "each with its quickest tour, and picks one set per UAV: that proves the optimum. When the "
@@ -58,7 +59,7 @@ def add_fleet_parameters(alg) -> None:
                "the local search takes all the time left. It never returns a plan worse than its fast one. "
                "Paper solves the routing model exactly as Avellar et al. write it, which proves only small "
                "missions."), advanced=True)
-    alg.add(QgsProcessingParameterEnum("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], defaultValue=0),
+    alg.add(NamedEnumParameter("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], MILP_SOLVERS, defaultValue=0),
             tr("HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP."), advanced=True)
     alg.add(QgsProcessingParameterNumber("TIME_LIMIT", tr("Solver time limit (s)"), NUMBER_DOUBLE, 60.0,
                                          minValue=1.0),

@@ -9,7 +9,6 @@ import math
 from dataclasses import dataclass
 
 from qgis.core import (
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterNumber,
 )
@@ -19,6 +18,7 @@ from ..core.geometry.camera import Camera, check_overlap, footprint_width, trigg
 from ..core.i18n import tr
 from . import engine
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_POLYGON
+from .named_enum import NamedEnumParameter, enum_name
 from .qgis_io import crs_text, source_geometries
 
 
@@ -63,7 +63,7 @@ def add_row_parameters(alg) -> None:
             tr("Direction the rows are flown, in degrees clockwise from grid north. Leave empty for the "
                "automatic choice: rows perpendicular to the area's smallest width, the fewest rows and turns "
                "(§3.1). Set it to fly into the wind or along crop rows."))
-    alg.add(QgsProcessingParameterEnum("AREA_MODE", tr("Area mode"), area_mode_labels(), defaultValue=0),
+    alg.add(NamedEnumParameter("AREA_MODE", tr("Area mode"), area_mode_labels(), AREA_MODES, defaultValue=0),
             tr("Exact: each sweep line is clipped to the real area, so concave areas and holes give split "
                "rows that never leave the area. Convex hull: the paper's method, a non-convex area is flown "
                "as its hull."))
@@ -121,7 +121,7 @@ def read_row_settings(alg, parameters, context) -> RowSettings:
         front_overlap=check_overlap(alg.parameterAsDouble(parameters, "FRONT_OVERLAP", context) / 100.0,
                                     "FRONT_OVERLAP"),
         row_heading_deg=heading,
-        area_mode=AREA_MODES[alg.parameterAsEnum(parameters, "AREA_MODE", context)],
+        area_mode=enum_name(alg, parameters, "AREA_MODE"),
         max_rows=alg.parameterAsInt(parameters, "MAX_ROWS", context),
     )
 

@@ -5,7 +5,6 @@ import os
 
 from qgis.core import (
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFolderDestination,
 )
 
@@ -13,9 +12,11 @@ from ...core.export import mission_file_name, write_mavlink_waypoints, write_qgc
 from ...core.i18n import tr, tr_noop
 from ..base import UavAlgorithm
 from ..export_io import mission_from_layers
+from ..named_enum import NamedEnumParameter, enum_name
 from .export_kml import add_plan_layer_parameters
 
-FORMATS = (("plan",), ("waypoints",), ("plan", "waypoints"))
+FORMATS = {"plan": ("plan",), "waypoints": ("waypoints",), "both": ("plan", "waypoints")}
+"""The FORMAT options by name, and the files each writes per UAV."""
 WRITERS = {"plan": write_qgc_plan, "waypoints": write_mavlink_waypoints}
 
 
@@ -30,9 +31,9 @@ class ExportMissionAlgorithm(UavAlgorithm):
 
     def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
-        self.add(QgsProcessingParameterEnum("FORMAT", tr("File format"), [
+        self.add(NamedEnumParameter("FORMAT", tr("File format"), [
             tr("QGroundControl plan (.plan)"), tr("MAVLink waypoints (.waypoints)"),
-            tr("Both")], defaultValue=2),
+            tr("Both")], tuple(FORMATS), defaultValue=2),
             tr("Which files to write for each UAV."))
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", tr("Output folder")),
                  tr("Folder for the files (created when missing); existing files of the same name are "
@@ -50,7 +51,7 @@ class ExportMissionAlgorithm(UavAlgorithm):
                                     "to get one): the files have no camera commands."))
         count = 0
         for route in mission.routes:
-            for ext in FORMATS[self.parameterAsEnum(parameters, "FORMAT", context)]:
+            for ext in FORMATS[enum_name(self, parameters, "FORMAT")]:
                 path = os.path.join(folder, mission_file_name(mission.title, route, ext))
                 WRITERS[ext](mission, route, path)
                 count += 1

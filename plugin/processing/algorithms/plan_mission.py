@@ -18,7 +18,6 @@ from qgis.core import (
     QgsProcessingParameterPoint,
 )
 
-from ...core.choices import BALANCING, FORMULATIONS, MILP_SOLVERS
 from ...core.export import write_kml
 from ...core.i18n import tr, tr_noop
 from ...core.units import minutes
@@ -37,6 +36,7 @@ from ..compat import (
 )
 from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
 from ..fleet_parameters import add_fleet_parameters, read_fleet
+from ..named_enum import enum_name
 from ..qgis_io import to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
 
@@ -87,17 +87,17 @@ class PlanMissionAlgorithm(UavAlgorithm):
                                                  tr("Proven lower bound on the mission time (min)")))
 
     def solve_options(self, parameters, context):
-        solver = MILP_SOLVERS[self.parameterAsEnum(parameters, "SOLVER", context)]
+        solver = enum_name(self, parameters, "SOLVER")
         if solver not in engine.backends.available_solvers():
             raise QgsProcessingException(tr("SOLVER: {solver} is not available here; choose CBC, or install "
                                             "highspy for HiGHS.").format(solver=solver))
         return engine.planner.SolveOptions(
             avoid_diagonals=self.parameterAsBool(parameters, "AVOID_DIAGONALS", context),
-            balancing=BALANCING[self.parameterAsEnum(parameters, "BALANCING", context)],
+            balancing=enum_name(self, parameters, "BALANCING"),
             solver=solver,
             time_limit_s=self.parameterAsDouble(parameters, "TIME_LIMIT", context),
             mip_gap=self.parameterAsDouble(parameters, "MIP_GAP", context) / 100.0,
-            formulation=FORMULATIONS[self.parameterAsEnum(parameters, "FORMULATION", context)],
+            formulation=enum_name(self, parameters, "FORMULATION"),
         )
 
     def execute(self, parameters, context, feedback):
