@@ -26,10 +26,12 @@ def test_the_qgis_locale_setting_shows_portuguese_under_an_english_system(tmp_pa
 
 
 @pytest.mark.parametrize(("name", "index"), [("exact", 0), ("hull", 1)])
-def test_an_enumeration_takes_its_name_as_it_takes_its_number(qgis_process, sample_field, tmp_path, name, index):
+def test_an_enumeration_takes_its_name_as_it_takes_its_number(qgis_process, sample_field, tmp_path, name,
+                                                              index):
     by_name, by_number = (
         qgis_process.run_json("run", "uavcoverage:coveragerows", f"--INPUT={sample_field}", *PAPER_CAMERA,
-                              f"--AREA_MODE={value}", f"--OUTPUT={tmp_path / f'rows-{value}.gpkg'}")["results"]
+                              f"--AREA_MODE={value}",
+                              f"--OUTPUT={tmp_path / f'rows-{value}.gpkg'}")["results"]
         for value in (name, index))
     assert by_name["ROW_COUNT"] == by_number["ROW_COUNT"] == 9
     assert by_name["SWEEP_ANGLE"] == by_number["SWEEP_ANGLE"]
