@@ -53,9 +53,11 @@ from .routing.graph import (
     EuclideanTransit,
     TransitModel,
     end_node,
-    flight_lower_bound,
+    least_total_flight,
     node_points,
     path_time,
+    position_of,
+    row_count,
     shortest_times_from,
     start_node,
     travel_times,
@@ -183,7 +185,7 @@ def _explain_infeasible(rows: tuple[Row, ...], fleet: Fleet, times: np.ndarray) 
                     row=row.row_id, need=_minutes(trips[longest, index]),
                     battery=_minutes(batteries[longest])),
                 "MAX_FLIGHT_TIME")
-    need = flight_lower_bound(times, 1)
+    need = least_total_flight(times, 1)
     capacity = float(batteries.sum())
     if need > capacity:
         uavs = fleet.size + ceil((need - capacity) / batteries[longest])
@@ -234,7 +236,7 @@ class _Problem:
             local = {node: index for index, node in enumerate(nodes)}
             initial = tuple(tuple(local[node] for node in start.get(slot, ())) for slot in slots)
         objective = objective or _OBJECTIVE[self.options.balancing]
-        hook = self._progress_hook(len(positions) / ((self.times.shape[1] - 1) // 2))
+        hook = self._progress_hook(len(positions) / row_count(self.times.shape[1]))
         if self.options.formulation == "strong":
             settings = PipelineSettings(self.options.solver, self.options.mip_gap, self.progress.is_canceled,
                                         objective, on_progress=hook)
@@ -324,7 +326,7 @@ class _Problem:
             fixed[critical] = self._polish(critical, tours[critical])
             previous = {slot: tour for slot, tour in tours.items() if slot != critical}
             slots.remove(critical)
-            flown = {(node + 1) // 2 for node in tours[critical] if node != BASE_NODE}
+            flown = {position_of(node) for node in tours[critical] if node != BASE_NODE}
             positions = [p for p in positions if p not in flown]
             uav_count = uav_count - 1 if uav_count is not None else None
         status = OPTIMAL if all(s == OPTIMAL for s in statuses) else TIME_LIMIT
@@ -332,7 +334,7 @@ class _Problem:
 
     def _polish(self, slot: int, tour: tuple[int, ...]) -> tuple[int, ...]:
         """The quickest tour for ``slot`` over the rows of ``tour`` (never slower than ``tour``)."""
-        positions = sorted({(node + 1) // 2 for node in tour if node != BASE_NODE})
+        positions = sorted({position_of(node) for node in tour if node != BASE_NODE})
         result = self.solve_round([slot], positions, None, _round_time(self.budget, POLISH_SHARE), "minmax",
                                   start={slot: tour})
         better = result.tours[slot]
@@ -367,7 +369,7 @@ def _build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndar
         waypoints = [Waypoint(BASE, base, None, float(etas[0]))]
         visits = []
         for index in range(1, len(tour) - 1, 2):
-            position = (tour[index] + 1) // 2
+            position = position_of(tour[index])
             row = rows[position - 1]
             reversed_ = tour[index] == end_node(position)
             first, second = (row.end, row.start) if reversed_ else (row.start, row.end)

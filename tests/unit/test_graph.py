@@ -10,7 +10,7 @@ from uavcoverage.plugin.core.routing.graph import (
     BASE_NODE,
     EuclideanTransit,
     end_node,
-    flight_lower_bound,
+    least_total_flight,
     node_points,
     path_time,
     row_count,
@@ -108,7 +108,7 @@ def test_flight_lower_bound_never_exceeds_the_best_total_flight(tours):
             Row(3, (30.0, 160.0), (170.0, 160.0), 3))
     fleet = Fleet.uniform(1, 10.0, 900.0, 1, 0.0)
     times = travel_times(node_points((100.0, -120.0), rows), fleet, EuclideanTransit())
-    bound = flight_lower_bound(times, tours)
+    bound = least_total_flight(times, tours)
     rows_alone = (200.0 + 200.0 + 140.0) / 10.0
     assert rows_alone < bound <= _best_total_flight(times, tours) + 1e-9
 
@@ -118,4 +118,4 @@ def test_flight_lower_bound_with_free_transit_is_the_row_time():
     times[:, 1, 2] = times[:, 2, 1] = 150.0
     times[:, 3, 4] = times[:, 4, 3] = 90.0
     times[1] *= 2.0                                    # the second UAV is twice as slow
-    assert flight_lower_bound(times, 2) == pytest.approx(240.0)
+    assert least_total_flight(times, 2) == pytest.approx(240.0)

@@ -41,15 +41,8 @@ from math import inf, isfinite
 
 import numpy as np
 
-from .graph import BASE_NODE, end_node, row_count, start_node
+from .graph import BASE_NODE, pass_nodes, row_count
 from .instance import RoutingInstance
-
-
-def pass_nodes(rows: int) -> tuple[np.ndarray, np.ndarray]:
-    """(R, 2) entry and exit nodes of each row flown forward (o = 0) or reversed (o = 1)."""
-    starts = np.array([start_node(r) for r in range(1, rows + 1)])
-    ends = np.array([end_node(r) for r in range(1, rows + 1)])
-    return np.stack([starts, ends], axis=1), np.stack([ends, starts], axis=1)
 
 
 def pass_links(times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> np.ndarray:

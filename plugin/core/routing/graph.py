@@ -37,11 +37,28 @@ def end_node(position: int) -> int:
     return 2 * position
 
 
+def position_of(node: int) -> int:
+    """The 1-based position of the row whose start or end is ``node`` (not the base)."""
+    return (node + 1) // 2
+
+
+def enters_at_start(node: int) -> bool:
+    """Whether ``node`` is a row's ``start``: a pass entered there flies the row forward."""
+    return node % 2 == 1
+
+
 def row_count(node_count: int) -> int:
     """R for a graph of N = 2R + 1 nodes."""
     if node_count < 3 or node_count % 2 == 0:
         raise ValueError(f"a coverage graph has 2R + 1 nodes (R ≥ 1), got {node_count}")
     return (node_count - 1) // 2
+
+
+def pass_nodes(rows: int) -> tuple[np.ndarray, np.ndarray]:
+    """(R, 2) entry and exit nodes of each row flown forward (o = 0) or reversed (o = 1)."""
+    starts = np.array([start_node(r) for r in range(1, rows + 1)])
+    ends = np.array([end_node(r) for r in range(1, rows + 1)])
+    return np.stack([starts, ends], axis=1), np.stack([ends, starts], axis=1)
 
 
 def node_points(base: Point, rows: Sequence[Row]) -> np.ndarray:
@@ -81,8 +98,9 @@ def path_time(times_k: np.ndarray, nodes: Sequence[int]) -> float:
     return float(sum(times_k[a, b] for a, b in pairwise(nodes)))
 
 
-def flight_lower_bound(times: np.ndarray, tours: int) -> float:
-    """Seconds that any ``tours`` tours flying every row must fly in total, at least.
+def least_total_flight(times: np.ndarray, tours: int) -> float:
+    """Seconds that any ``tours`` tours flying every row must fly in total, at least (from the travel
+    times alone; :func:`.bounds.flight_lower_bound` is the stronger bound of an instance).
 
     Each row is flown end to end (its cheapest direction at the fastest UAV), each row is
     left once from its second end towards some node other than its partner, and each tour

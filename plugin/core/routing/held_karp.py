@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .bounds import pass_links, pass_nodes
-from .graph import BASE_NODE, shortest_times_from
+from .bounds import pass_links
+from .graph import BASE_NODE, end_node, pass_nodes, shortest_times_from, start_node
 
 MAX_ROWS = 62
 """Sets of rows are int64 bit masks."""
@@ -159,7 +159,7 @@ def tour_table(times_k: np.ndarray, rows: int, avoid_diagonals: bool, cap: float
 def quickest_tour(times_k: np.ndarray, positions: list[int], avoid_diagonals: bool) -> tuple[int, ...]:
     """The quickest tour (node indices of :mod:`.graph`) over the rows at 0-based ``positions``."""
     times_k = np.asarray(times_k, dtype=float)
-    nodes = [BASE_NODE] + [n for p in positions for n in (2 * p + 1, 2 * p + 2)]
+    nodes = [BASE_NODE] + [n for p in positions for n in (start_node(p + 1), end_node(p + 1))]
     sub = times_k[np.ix_(nodes, nodes)]
     count = len(positions)
     legs = _Legs.of(sub, count, avoid_diagonals)

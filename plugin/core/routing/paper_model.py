@@ -36,7 +36,7 @@ import pulp
 from ..iterate import pairwise
 from .backends import ProgressHook, SolveOutcome, make_solver, solve
 from .budget import BINARY_ON
-from .graph import BASE_NODE, end_node, flight_lower_bound, row_count, start_node
+from .graph import BASE_NODE, end_node, least_total_flight, row_count, start_node
 from .instance import DEFAULT_RHO, INFEASIBLE, NO_SOLUTION, OBJECTIVES, RoutingInstance, RoutingResult
 
 
@@ -293,7 +293,7 @@ def _launch_count_bounds(instance: RoutingInstance) -> list[float]:
     """B(m) for m = 1 … M: a lower bound on V when exactly UAVs 1 … m are launched.
 
     V ≥ T_m ≥ d_m + the shortest flight that covers one row, and V ≥ the mean of T_1 … T_m,
-    which is at least (the total flight lower bound of :func:`.graph.flight_lower_bound`
+    which is at least (the total flight lower bound of :func:`.graph.least_total_flight`
     + d_1 + … + d_m) / m.
     """
     times = np.asarray(instance.times, dtype=float)
@@ -305,7 +305,7 @@ def _launch_count_bounds(instance: RoutingInstance) -> list[float]:
         shortest_row = min(min(own[start_node(r), end_node(r)], own[end_node(r), start_node(r)])
                            for r in rows)
         alone = delays[m - 1] + shortest_row + own[BASE_NODE, 1:].min() + own[1:, BASE_NODE].min()
-        mean = (flight_lower_bound(times, m) + delays[:m].sum()) / m
+        mean = (least_total_flight(times, m) + delays[:m].sum()) / m
         bounds.append(float(max(alone, mean)))
     return bounds
 

@@ -48,7 +48,7 @@ from .budget import (
     TOLERANCE,
     Deadline,
 )
-from .graph import path_time
+from .graph import path_time, position_of
 from .heuristic import heuristic_tours
 from .instance import (
     DEFAULT_RHO,
@@ -318,7 +318,7 @@ def _feasible(instance: RoutingInstance, tours: Tours) -> bool:
     passes = [pair for tour in tours for pair in zip(tour[1:-1:2], tour[2:-1:2])]
     if sorted(node for pair in passes for node in pair) != list(range(1, instance.node_count)):
         return False
-    if any((a + 1) // 2 != (b + 1) // 2 for a, b in passes):
+    if any(position_of(a) != position_of(b) for a, b in passes):
         return False
     if instance.avoid_diagonals and any(
             a % 2 != b % 2 for tour in tours for a, b in zip(tour[2:-2:2], tour[3:-1:2])):

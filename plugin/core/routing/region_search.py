@@ -20,7 +20,7 @@ from itertools import combinations
 
 import numpy as np
 
-from .graph import BASE_NODE
+from .graph import BASE_NODE, position_of
 from .instance import RoutingInstance
 from .set_partition import solve_by_partition
 
@@ -34,7 +34,7 @@ _EPS = 1e-9
 
 def _rows_of(tour: tuple[int, ...]) -> list[int]:
     """0-based rows of a tour (:mod:`.graph` numbering)."""
-    return sorted({(node - 1) // 2 for node in tour if node != BASE_NODE})
+    return sorted({position_of(node) - 1 for node in tour if node != BASE_NODE})
 
 
 def _nearest_slots(instance: RoutingInstance, tours, critical: int) -> list[int]:

@@ -43,16 +43,9 @@ from ..iterate import pairwise
 from .backends import SolveOutcome
 from .bounds import least_flights
 from .budget import BINARY_ON, TOLERANCE
-from .graph import BASE_NODE, end_node, path_time, row_count, start_node
+from .graph import BASE_NODE, enters_at_start, pass_nodes, path_time, position_of, row_count
 from .instance import RoutingInstance
 from .paper_model import solve_model
-
-
-def _passes(rows: int) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
-    """Entry and exit node of each pass, indexed [r][o] (r 0-based)."""
-    entry = [(start_node(r + 1), end_node(r + 1)) for r in range(rows)]
-    exit_ = [(end_node(r + 1), start_node(r + 1)) for r in range(rows)]
-    return entry, exit_
 
 
 def leg_count(instance: RoutingInstance) -> int:
@@ -84,7 +77,7 @@ def _batches(instance: RoutingInstance, run: list[int]) -> list[list[int]]:
 
 
 def _first_row(tour: tuple[int, ...]) -> int:
-    return min((node + 1) // 2 for node in tour[1:-1]) if tour else 1 << 30
+    return min(position_of(node) for node in tour[1:-1]) if tour else 1 << 30
 
 
 def canonical_tours(instance: RoutingInstance,
@@ -113,7 +106,7 @@ class _StrongModel:
     def __init__(self, instance: RoutingInstance, objective: str, rho: float, bounds: list[float],
                  ceiling: float | None):
         self.instance, self.rows, self.bounds = instance, row_count(instance.node_count), bounds
-        self.entry, self.exit = _passes(self.rows)
+        self.entry, self.exit = (nodes.tolist() for nodes in pass_nodes(self.rows))  # [r][o], r 0-based
         self.problem = pulp.LpProblem("coverage_routing_strong", pulp.LpMinimize)
         self._add_variables()
         self._index_legs()
@@ -311,7 +304,7 @@ class _StrongModel:
     @staticmethod
     def _pass(node: int) -> tuple[int, int]:
         """(row, direction) of the pass entered at ``node``."""
-        return (node + 1) // 2 - 1, 0 if node % 2 == 1 else 1
+        return position_of(node) - 1, 0 if enters_at_start(node) else 1
 
     def tours(self) -> tuple[tuple[int, ...], ...] | None:
         """Follow the legs of every slot; None if they do not form tours covering every row."""

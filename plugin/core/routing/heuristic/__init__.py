@@ -24,6 +24,7 @@ import random
 import time
 from collections.abc import Callable
 
+from ..graph import position_of
 from ..instance import RoutingInstance
 from .construction import _start
 from .local_search import _LocalSearch
@@ -59,7 +60,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     slots, forced = instance.slot_count, instance.uav_count
     seqs: list[list[int]] | None
     if initial_tours is not None:
-        seqs = [[(node + 1) // 2 - 1 for node in tour[1:-1:2]] for tour in initial_tours]
+        seqs = [[position_of(node) - 1 for node in tour[1:-1:2]] for tour in initial_tours]
     else:
         seqs = _start(routes, slots, forced, time_budget_s, is_canceled, rng)
     if seqs is None:

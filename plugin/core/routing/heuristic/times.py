@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..graph import BASE_NODE, end_node, row_count, start_node
+from ..graph import BASE_NODE, end_node, pass_nodes, row_count, start_node
 from ..instance import RoutingInstance
 
 _INF = float("inf")
@@ -37,10 +37,7 @@ class _Times:
     def __init__(self, instance: RoutingInstance):
         times = np.asarray(instance.times, dtype=float)
         rows = row_count(instance.node_count)
-        starts = np.array([start_node(r) for r in range(1, rows + 1)])
-        ends = np.array([end_node(r) for r in range(1, rows + 1)])
-        first = np.stack([starts, ends], axis=1)          # (R, 2): entry node of each pass
-        last = np.stack([ends, starts], axis=1)           # (R, 2): exit node of each pass
+        first, last = pass_nodes(rows)                    # (R, 2): entry and exit node of each pass
         self.rows = rows
         self.group: list[int] = []
         self.enter, self.back, self.row, self.link = [], [], [], []
