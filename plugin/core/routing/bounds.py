@@ -41,6 +41,7 @@ from math import inf, isfinite
 
 import numpy as np
 
+from .budget import ROUNDING
 from .graph import BASE_NODE, pass_nodes, row_count
 from .instance import RoutingInstance
 
@@ -155,7 +156,7 @@ def _row_count_level(delays: np.ndarray, batteries: np.ndarray, least: list[np.n
     best = np.full(rows + 1, np.inf)
     best[0] = 0.0
     for delay, battery, flights in zip(delays, batteries, least):
-        land = np.where(flights <= battery * (1 + 1e-12), delay + flights, np.inf)   # land[n - 1]
+        land = np.where(flights <= battery * (1 + ROUNDING), delay + flights, np.inf)   # land[n - 1]
         nxt = np.full(rows + 1, np.inf)
         for j in range(1, rows + 1):
             nxt[j] = np.min(np.maximum(best[j - 1::-1][:j], land[:j]))

@@ -37,6 +37,14 @@ would not even be built, let alone solved, in a useful time."""
 TOLERANCE = 1e-9
 """Relative slack of comparisons between sums of leg times (battery fits, plan meets bound, gap is
 0): far above their rounding error, far below any difference a plan can make."""
+SUM_TOLERANCE = 1e-7
+"""Relative margin by which a sum of landing times must fall to count as lower (looser than
+:data:`TOLERANCE`: a sum carries the rounding of every route in it)."""
+ROUNDING = 1e-12
+"""Relative slack of a cap on one sum of leg times: the same sum added in another order may differ in its
+last bits, and must still fit."""
+REGION_STEP_MAX_S = 1.0
+"""At most this long for one region re-solve (:mod:`.region_search`), so many regions get their turn."""
 BINARY_ON = 0.5
 """A binary the solver returns above this is 1: its values are within its own tolerance of 0 or 1."""
 

@@ -26,11 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from .bounds import pass_links
+from .budget import ROUNDING
 from .graph import BASE_NODE, end_node, pass_nodes, shortest_times_from, start_node
 
 MAX_ROWS = 62
 """Sets of rows are int64 bit masks."""
-_ROUNDING = 1e-12
 _CHUNK = 500_000
 """Sets × rows² extended at once (a temporary of 4× as many floats)."""
 
@@ -78,7 +78,7 @@ class TourTable:
 
     def within(self, cap: float) -> TourTable:
         """The sets flown within a smaller ``cap``."""
-        keep = self.flights <= cap + abs(cap) * _ROUNDING
+        keep = self.flights <= cap + abs(cap) * ROUNDING
         return TourTable(self.masks[keep], self.flights[keep])
 
     def at_least(self, count: int) -> TourTable:
@@ -142,7 +142,7 @@ def tour_table(times_k: np.ndarray, rows: int, avoid_diagonals: bool, cap: float
     would hold more than ``max_states`` (set, pass) values, ``should_stop()`` turns true or
     there are more than :data:`MAX_ROWS` rows."""
     legs = _Legs.of(np.asarray(times_k, dtype=float), rows, avoid_diagonals)
-    cap = cap + abs(cap) * _ROUNDING              # a sum in another order may differ in its last bit
+    cap = cap + abs(cap) * ROUNDING              # a sum in another order may differ in its last bit
     masks, flights = [], []
     if rows > MAX_ROWS:
         raise TooManyTours()

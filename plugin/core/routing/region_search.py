@@ -20,6 +20,7 @@ from itertools import combinations
 
 import numpy as np
 
+from .budget import REGION_STEP_MAX_S, TOLERANCE
 from .graph import BASE_NODE, position_of
 from .instance import RoutingInstance
 from .set_partition import solve_by_partition
@@ -28,8 +29,6 @@ REGION_ROWS = 14
 """Most rows re-solved at once (the tour listing stays well under a second)."""
 NEIGHBOURS = 3
 """UAVs nearest the latest one that may join its region (one or two at a time)."""
-STEP_MAX_S = 1.0
-_EPS = 1e-9
 
 
 def _rows_of(tour: tuple[int, ...]) -> list[int]:
@@ -83,11 +82,11 @@ def improve_regions(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...
         latest = max(lands)
         critical = max(range(len(current)), key=lambda k: (lands[k], k))
         for slots in _regions(instance, current, critical):
-            seconds = min(STEP_MAX_S, deadline - time.monotonic())
+            seconds = min(REGION_STEP_MAX_S, deadline - time.monotonic())
             if seconds <= 0 or is_canceled():
                 break
             better = _resolve(instance, current, slots, solver_name, seconds, is_canceled)
-            if better is not None and instance.mission_time(better) < latest * (1 - _EPS):
+            if better is not None and instance.mission_time(better) < latest * (1 - TOLERANCE):
                 for k, tour in better.items():
                     current[k] = tour
                 if on_progress is not None:

@@ -32,6 +32,7 @@ import pulp
 from ..errors import SolveCancelled
 from ..iterate import pairwise
 from .backends import ProgressHook, make_solver, solve
+from .budget import MILP_MIN_S, TOLERANCE
 from .graph import row_count
 from .held_karp import TooManyTours, TourTable, quickest_tour, tour_table
 from .instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
@@ -46,7 +47,6 @@ MAX_MEMBERSHIPS = 500_000
 """Largest master built at all, in row memberships: HiGHS does not stop at its time limit inside
 the root LP of a master much larger than this (tri-25-o4 of bench/, 3.2 million memberships,
 ran 96 s on a 50 s limit), while the largest masters that prove in bench/ hold about 150 000."""
-_STRICT = 1e-9
 
 
 @dataclass(frozen=True)
@@ -60,7 +60,7 @@ class _Column:
 def _caps(instance: RoutingInstance, ceiling: float | None) -> list[float]:
     """Per slot, the most it may fly in a plan better than ``ceiling`` (eqs. 6–8)."""
     return [float(instance.batteries[k]) if ceiling is None else
-            min(float(instance.batteries[k]), ceiling * (1 - _STRICT) - float(instance.setup_delays[k]))
+            min(float(instance.batteries[k]), ceiling * (1 - TOLERANCE) - float(instance.setup_delays[k]))
             for k in range(instance.slot_count)]
 
 
@@ -180,7 +180,7 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     if memberships > min(MAX_MEMBERSHIPS, BUILD_RATE * (time_limit_s - (time.monotonic() - started))):
         return None
     master = _Master(instance, columns)
-    remaining = max(time_limit_s - (time.monotonic() - started), 0.05)
+    remaining = max(time_limit_s - (time.monotonic() - started), MILP_MIN_S)
     outcome = solve(master.problem, make_solver(solver_name, remaining, mip_gap, is_canceled, on_progress,
                                                 presolve=False))
     if outcome.status == INFEASIBLE:

@@ -24,12 +24,13 @@ import random
 import time
 from collections.abc import Callable
 
+from ..budget import TOLERANCE
 from ..graph import position_of
 from ..instance import RoutingInstance
 from .construction import _start
 from .local_search import _LocalSearch
 from .ruin_recreate import _RuinAndRecreate
-from .times import _EPS, _INF, _Routes, _Times
+from .times import _INF, _Routes, _Times
 
 __all__ = ["heuristic_tours"]
 
@@ -69,7 +70,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
 
     def better_plan(mission: float) -> None:
         """Pass a new best mission time on to ``on_plan`` when it beats the last one heard."""
-        if on_plan is not None and mission < heard[0] * (1 - _EPS):
+        if on_plan is not None and mission < heard[0] * (1 - TOLERANCE):
             heard[0] = mission
             on_plan(mission)
 
@@ -77,7 +78,8 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     search.load(seqs)
     rounds = _RuinAndRecreate(search)
     rounds.run(rng, target=target_s, on_best=better_plan)
-    while persist and times.rows > 1 and not search.out_of_time() and search.key()[0] > target_s * (1 + _EPS):
+    above_target = target_s * (1 + TOLERANCE)
+    while persist and times.rows > 1 and not search.out_of_time() and search.key()[0] > above_target:
         rounds.run(rng, target=target_s, on_best=better_plan)      # past the stale limit: more rounds
     return tuple(routes.tour(k, route.seq) for k, route in enumerate(search.plan))
 

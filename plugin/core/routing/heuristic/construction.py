@@ -19,9 +19,10 @@ from collections.abc import Callable
 
 import numpy as np
 
+from ..budget import TOLERANCE
 from .local_search import _LocalSearch
 from .ruin_recreate import _RuinAndRecreate
-from .times import _EPS, _Routes, _Times
+from .times import _Routes, _Times
 
 _REPAIR_PENALTY = 1e6
 """Seconds of landing time per second of flight over a battery while repairing (:func:`_repaired`)."""
@@ -116,7 +117,7 @@ def _block_landings(routes: _Routes, k: int, order: list[int], flights: dict[int
         flights[g] = _block_flights(routes, k, order)
     land = routes.delays[k] + flights[g]
     if batteries:
-        land[flights[g] > routes.batteries[k] * (1 + _EPS)] = np.inf
+        land[flights[g] > routes.batteries[k] * (1 + TOLERANCE)] = np.inf
     return land
 
 

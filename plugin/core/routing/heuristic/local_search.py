@@ -16,12 +16,10 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
+from ..budget import SUM_TOLERANCE, TOLERANCE
 from .moves import _Move, _Removal, or_opt, relocations, removals, swaps, tail_exchanges, two_opt
-from .times import _EPS, _Route, _Routes
+from .times import _Route, _Routes
 
-_SUM_EPS = 1e-7
-"""Relative margin by which a sum of landing times must fall to count as lower (looser than
-:data:`.times._EPS`: a sum carries the rounding of every route in it)."""
 _SOURCES = 3
 """Routes, latest landing first, that moves between routes start from (moves among the earlier
 ones only shorten routes that do not set the mission time)."""
@@ -35,9 +33,10 @@ landing together at the mission time would leave the next descent unable to lowe
 def _better(new: tuple[float, float], old: tuple[float, float]) -> bool:
     """Whether the (latest, sum of) landing times ``new`` beat ``old``: a lower latest landing,
     or the same one and a lower sum (the lexicographic order the search descends in)."""
-    if new[0] < old[0] - _EPS * max(1.0, old[0]):
+    if new[0] < old[0] - TOLERANCE * max(1.0, old[0]):
         return True
-    return new[0] <= old[0] + _EPS * max(1.0, old[0]) and new[1] < old[1] - _SUM_EPS * max(1.0, old[1])
+    same_latest = new[0] <= old[0] + TOLERANCE * max(1.0, old[0])
+    return same_latest and new[1] < old[1] - SUM_TOLERANCE * max(1.0, old[1])
 
 
 def _flown_first(seqs: list[list[int]], slots: int) -> list[list[int]]:

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from .times import _EPS, _Route, _Routes
+from ..budget import TOLERANCE
+from .times import _Route, _Routes
 
 _SEGMENT_LENGTHS = (1, 2, 3)
 """Lengths of the blocks of consecutive rows that relocations and or-opt move."""
@@ -107,7 +108,7 @@ def or_opt(routes: _Routes, k: int, route: _Route) -> list[int] | None:
     """Route k's rows with a block of 1–3 rows moved elsewhere in the route, in either order:
     the first such change that shortens its flight, None if none does."""
     seq, n = route.seq, len(route.seq)
-    shorter = route.flight - _EPS * max(1.0, route.flight)
+    shorter = route.flight - TOLERANCE * max(1.0, route.flight)
     for length in _SEGMENT_LENGTHS:
         for i in range(n - length + 1):
             block, rest = seq[i:i + length], seq[:i] + seq[i + length:]
@@ -126,7 +127,7 @@ def two_opt(routes: _Routes, k: int, route: _Route) -> list[int] | None:
     """Route k's rows with a stretch of them reversed: the first such change that shortens
     its flight, None if none does."""
     seq, n = route.seq, len(route.seq)
-    shorter = route.flight - _EPS * max(1.0, route.flight)
+    shorter = route.flight - TOLERANCE * max(1.0, route.flight)
     for i in range(n - 1):
         for j in range(i + 1, n):
             piece = seq[i:j + 1][::-1]

@@ -10,9 +10,9 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 
+from ..budget import TOLERANCE
 from .local_search import _better, _flown_first, _LocalSearch
 from .moves import both_orders
-from .times import _EPS
 
 _STALE_ROUNDS = 3
 """Ruin-and-recreate rounds without gain, per row, before the search stops early."""
@@ -43,7 +43,7 @@ class _RuinAndRecreate:
         on_best(best_key[0])
         stale = 0
         while not search.out_of_time() and rows > 1 and stale < _STALE_ROUNDS * rows:
-            if (until_feasible and search.feasible()) or best_key[0] <= target * (1 + _EPS):
+            if (until_feasible and search.feasible()) or best_key[0] <= target * (1 + TOLERANCE):
                 break
             stale += 1
             saved = search.seqs()

@@ -15,12 +15,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..budget import TOLERANCE
 from ..graph import BASE_NODE, end_node, pass_nodes, row_count, start_node
 from ..instance import RoutingInstance
 
 _INF = float("inf")
-_EPS = 1e-9
-"""Relative tolerance of time comparisons (batteries, improvements)."""
 _NEAR = 10
 """Rows counted as near a row: moves between routes only create legs between near rows."""
 
@@ -205,7 +204,7 @@ class _Routes:
 
     def within_battery(self, k: int, flight: float) -> bool:
         """Whether ``flight`` is within slot k's battery L_k (eq. 8)."""
-        return flight <= self.batteries[k] * (1 + _EPS)
+        return flight <= self.batteries[k] * (1 + TOLERANCE)
 
     def route(self, k: int, seq: list[int]) -> _Route:
         """``seq`` as a route of slot k, with its partial sums, flight and landing time."""
