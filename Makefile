@@ -48,12 +48,16 @@ test-cli: translations
 # `from __future__ import annotations`, no get_type_hints), hence --no-eval-annotations. Every tool runs
 # even when an earlier one fails; the target fails if any did.
 VERMIN_FLAGS := -t=3.9- --violations --no-tips --no-eval-annotations --no-make-paths-absolute -q -vvv
+# bandit is the security scan plugins.qgis.org runs on every upload (a finding can block the version), over
+# every Python file the zip ships, all its tests. A finding accepted on purpose carries `# nosec Bxxx` on its
+# line with the reason; no test is skipped wholesale.
 
 lint: setup
 	@status=0; \
 	echo "== ruff"; .venv/bin/ruff check --output-format concise . || status=1; \
 	echo "== mypy"; .venv/bin/mypy || status=1; \
 	echo "== vermin (Python 3.9)"; .venv/bin/vermin $(VERMIN_FLAGS) plugin __init__.py || status=1; \
+	echo "== bandit"; .venv/bin/bandit -q -r plugin __init__.py || status=1; \
 	exit $$status
 
 # metadata.txt's changelog= (what the QGIS plugin repository shows) from CHANGELOG.md; standard library only.

@@ -384,8 +384,8 @@
       <translation>O solver HiGHS não está instalado: instale o pacote Python highspy (pip install highspy) ou escolha o SOLVER cbc.</translation>
     </message>
     <message>
-      <source>The CBC solver was not found: install PuLP with its bundled CBC (pip install pulp) or put a cbc program on the PATH, or choose the highs SOLVER.</source>
-      <translation>O solver CBC não foi encontrado: instale o PuLP com o CBC que o acompanha (pip install pulp), coloque um programa cbc no PATH ou escolha o SOLVER highs.</translation>
+      <source>The CBC solver was not found: install your distribution's CBC (Debian and Ubuntu: apt install coinor-cbc) or PuLP's (pip install "pulp[cbc]" from PuLP 4 on; PuLP 3 bundles it), or choose the highs SOLVER.</source>
+      <translation>O solucionador CBC não foi encontrado: instale o CBC da sua distribuição (Debian e Ubuntu: apt install coinor-cbc) ou o do PuLP (pip install "pulp[cbc]" a partir do PuLP 4; o PuLP 3 já o traz), ou escolha o SOLVER highs.</translation>
     </message>
     <message>
       <source>Unknown SOLVER "{name}": choose highs or cbc.</source>
@@ -432,12 +432,44 @@
       <translation>Calcular faixas de cobertura</translation>
     </message>
     <message>
-      <source>Lays out the sweep rows a camera UAV flies to cover an area (Avellar et al. 2015, §3.1): footprint L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2) spaced d_l = h_min / N_l (eq. 3), row i at i·d_l − d_l/2 across the area (eq. 4), perpendicular to its smallest width unless a row direction is given.</source>
-      <translation>Traça as faixas que um VANT com câmera percorre para cobrir uma área (Avellar et al. 2015, §3.1): largura imageada L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) faixas (eq. 2) espaçadas de d_l = h_min / N_l (eq. 3), faixa i em i·d_l − d_l/2 através da área (eq. 4), perpendiculares à menor largura da área, a menos que seja informada uma direção das faixas.</translation>
+      <source>Lays out the parallel rows a camera UAV flies to photograph a whole area with the side overlap asked for, without planning the flights: how many rows, how far apart, how wide a strip each photo covers and, with the image width, the ground size of a pixel. Try altitudes, cameras and overlaps here before planning the mission.</source>
+      <translation>Traça as faixas paralelas que um VANT com câmera percorre para fotografar uma área inteira com a sobreposição lateral pedida, sem planejar os voos: quantas faixas, a que distância uma da outra, a largura da faixa de terreno que cada foto cobre e, com a largura da imagem, o tamanho de um pixel no solo. Experimente aqui alturas, câmeras e sobreposições antes de planejar a missão.</translation>
     </message>
     <message>
-      <source>One line per row, in the layer's CRS: row_id, its graph nodes node_a = 2i and node_b = 2i + 1 (§3.1, the base is node 1), the sweep line it lies on, length, spacing and photo count.</source>
-      <translation>Uma linha por faixa, no SRC da camada: row_id, seus nós no grafo node_a = 2i e node_b = 2i + 1 (§3.1; a base é o nó 1), a linha de varredura em que ela está, comprimento, espaçamento e número de fotos.</translation>
+      <source>Avellar et al. 2015, §3.1. The footprint across track is L = H·l/f (eq. 1): altitude H, sensor width l, focal length f. The area's width h_min across the rows (its minimum width, by rotating calipers, unless a row direction is given) takes N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2), s the side overlap, spaced d_l = h_min / N_l (eq. 3), row i on the line y_i = i·d_l − d_l/2 (eq. 4). In exact mode each line is clipped to the area, so one line may carry several rows; convex hull mode covers the hull, as the paper does. Row i joins the graph nodes node_a = 2i and node_b = 2i + 1 (the base is node 1). With the sensor height h_s the photos along a row are H·h_s/f·(1 − front overlap) apart; the GSD is 100·H·l/(f·image width) cm.</source>
+      <translation>Avellar et al. 2015, §3.1. A largura imageada transversal é L = H·l/f (eq. 1): altura H, largura do sensor l, distância focal f. A largura h_min da área transversal às faixas (sua largura mínima, por rotating calipers, a menos que se dê a direção das faixas) pede N_l = ceil(h_min / (L·(1 − s))) faixas (eq. 2), s a sobreposição lateral, espaçadas de d_l = h_min / N_l (eq. 3), a faixa i na linha y_i = i·d_l − d_l/2 (eq. 4). No modo exato cada linha é recortada pela área, e uma linha pode conter várias faixas; o modo envoltória convexa cobre a envoltória, como no artigo. A faixa i liga os nós do grafo node_a = 2i e node_b = 2i + 1 (a base é o nó 1). Com a altura do sensor h_s, as fotos ao longo de uma faixa ficam a H·h_s/f·(1 − sobreposição frontal) uma da outra; o GSD é 100·H·l/(f·largura da imagem) cm.</translation>
+    </message>
+    <message>
+      <source>coverage</source>
+      <translation>cobertura</translation>
+    </message>
+    <message>
+      <source>rows</source>
+      <translation>faixas</translation>
+    </message>
+    <message>
+      <source>sweep</source>
+      <translation>varredura</translation>
+    </message>
+    <message>
+      <source>overlap</source>
+      <translation>sobreposição</translation>
+    </message>
+    <message>
+      <source>footprint</source>
+      <translation>largura imageada</translation>
+    </message>
+    <message>
+      <source>camera</source>
+      <translation>câmera</translation>
+    </message>
+    <message>
+      <source>agriculture</source>
+      <translation>agricultura</translation>
+    </message>
+    <message>
+      <source>Where to save the rows: one line per row, in the layer's CRS, with its number, its two ends (node_a, node_b), the sweep line it lies on, its length in metres, the row spacing and the photo count. Load it over imagery to check the coverage before you fly.</source>
+      <translation>Onde salvar as faixas: uma linha por faixa, no SRC da camada, com seu número, suas duas extremidades (node_a, node_b), a linha de varredura em que está, seu comprimento em metros, o espaçamento entre faixas e o número de fotos. Carregue-a sobre uma imagem para conferir a cobertura antes de voar.</translation>
     </message>
     <message>
       <source>Coverage rows</source>
@@ -480,12 +512,20 @@
       <translation>Grava um plano em KML, ou em KMZ quando o nome do arquivo termina em .kmz: uma pasta por VANT com sua rota na altura de voo (relativa ao solo) e seus pontos de passagem numerados, na cor do VANT, com lançamento, pouso, tempo de voo e uso da bateria; além do contorno da área e da base. Coordenadas em WGS84, qualquer que seja o SRC das camadas.</translation>
     </message>
     <message>
-      <source>The routes layer of a plan (OUTPUT_ROUTES of 'Plan multi-UAV coverage mission').</source>
-      <translation>A camada de rotas de um plano (OUTPUT_ROUTES de 'Planejar missão de cobertura multi-VANT').</translation>
+      <source>KML 2.2. Each UAV's folder holds its closed tour (base, rows, base) as a LineString and its waypoints as points, at the altitude the waypoints carry, with altitudeMode relativeToGround, in the UAV's colour (the palette of the layers' styles); launch, landing, flight time and battery use come from the routes' fields. The area (its largest polygon) and the base are drawn on the ground, outside the folders. A KMZ is the same document zipped as doc.kml.</source>
+      <translation>KML 2.2. A pasta de cada VANT contém seu circuito fechado (base, faixas, base) como LineString e seus pontos de passagem como pontos, na altura que os pontos de passagem trazem, com altitudeMode relativeToGround, na cor do VANT (a paleta dos estilos das camadas); lançamento, pouso, tempo de voo e uso da bateria vêm dos campos das rotas. A área (seu maior polígono) e a base são desenhadas no solo, fora das pastas. Um KMZ é o mesmo documento compactado como doc.kml.</translation>
     </message>
     <message>
-      <source>The waypoints layer of the same plan (OUTPUT_WAYPOINTS).</source>
-      <translation>A camada de pontos de passagem do mesmo plano (OUTPUT_WAYPOINTS).</translation>
+      <source>The routes layer a plan wrote (the UAV routes output of 'Plan multi-UAV coverage mission'), with its fields as written.</source>
+      <translation>A camada de rotas gravada por um plano (a saída Rotas dos VANTs de 'Planejar missão de cobertura multi-VANT'), com os campos como foram gravados.</translation>
+    </message>
+    <message>
+      <source>The waypoints layer of the same plan (its Waypoints output).</source>
+      <translation>A camada de pontos de passagem do mesmo plano (sua saída Pontos de passagem).</translation>
+    </message>
+    <message>
+      <source>export</source>
+      <translation>exportação</translation>
     </message>
     <message>
       <source>UAV routes</source>
@@ -496,16 +536,16 @@
       <translation>Pontos de passagem (waypoints)</translation>
     </message>
     <message>
-      <source>Optional polygon layer drawn as the survey area's outline.</source>
-      <translation>Camada de polígonos opcional, desenhada como contorno da área do levantamento.</translation>
+      <source>Optional polygon layer drawn as the survey area's outline, to check the coverage in Google Earth.</source>
+      <translation>Camada de polígonos opcional, desenhada como contorno da área do levantamento, para conferir a cobertura no Google Earth.</translation>
     </message>
     <message>
-      <source>Draw a curtain from each route down to the ground, which helps read heights in Google Earth.</source>
-      <translation>Desenha uma cortina de cada rota até o solo, o que ajuda a ler as alturas no Google Earth.</translation>
+      <source>Draw a curtain from each route down to the ground, which makes flight heights easy to read in Google Earth. Typical: off (the default) for a clean view; on to check the clearance over terrain.</source>
+      <translation>Desenha uma cortina de cada rota até o solo, o que facilita ler as alturas de voo no Google Earth. Típico: desligado (o padrão) para uma vista limpa; ligado para conferir a folga sobre o terreno.</translation>
     </message>
     <message>
-      <source>Where to write the file; .kmz gives a zipped KML.</source>
-      <translation>Onde gravar o arquivo; .kmz gera um KML compactado.</translation>
+      <source>Where to write the file: .kml, or .kmz for a zipped KML, smaller to send to the field.</source>
+      <translation>Onde gravar o arquivo: .kml, ou .kmz para um KML compactado, menor para enviar ao campo.</translation>
     </message>
     <message>
       <source>Area outline</source>
@@ -536,12 +576,24 @@
       <translation>Grava uma missão por VANT para a estação de solo: .plan do QGroundControl (decolagem, um ponto de passagem em cada extremidade de faixa, disparo da câmera por distância ao longo de cada faixa, retorno ao ponto de lançamento) e/ou .waypoints MAVLink (QGC WPL 110, lido pelo Mission Planner e pelo QGroundControl). Os arquivos recebem o nome &lt;layer&gt;_uav&lt;k&gt;.plan / .waypoints.</translation>
     </message>
     <message>
-      <source>Which files to write for each UAV.</source>
-      <translation>Quais arquivos gravar para cada VANT.</translation>
+      <source>Each UAV's mission is, in order: MAV_CMD_NAV_TAKEOFF (22) from the base to the flight altitude; for each row in flight order, MAV_CMD_NAV_WAYPOINT (16) at its start, MAV_CMD_DO_SET_CAM_TRIGG_DIST (206) with the plan's photo spacing, a waypoint at its end and 206 with 0 (camera off); MAV_CMD_NAV_RETURN_TO_LAUNCH (20). Altitudes are relative to the launch point (MAV_FRAME_GLOBAL_RELATIVE_ALT). Rows are single waypoints, never a survey item, so the ground station does not lay out a grid of its own. The .plan is for a fixed-wing ArduPilot vehicle (the paper's platform) cruising at the plan's speed. Without a photo spacing (no sensor height at planning) the camera items are left out.</source>
+      <translation>A missão de cada VANT é, em ordem: MAV_CMD_NAV_TAKEOFF (22) da base até a altura de voo; para cada faixa, na ordem de voo, MAV_CMD_NAV_WAYPOINT (16) no seu início, MAV_CMD_DO_SET_CAM_TRIGG_DIST (206) com o espaçamento entre fotos do plano, um ponto de passagem no seu fim e 206 com 0 (câmera desligada); MAV_CMD_NAV_RETURN_TO_LAUNCH (20). As alturas são relativas ao ponto de lançamento (MAV_FRAME_GLOBAL_RELATIVE_ALT). As faixas são pontos de passagem simples, nunca um item de levantamento (survey), para que a estação de solo não trace uma grade própria. O .plan é para um veículo ArduPilot de asa fixa (a plataforma do artigo) em cruzeiro na velocidade do plano. Sem espaçamento entre fotos (sem altura do sensor no planejamento), os itens da câmera ficam de fora.</translation>
     </message>
     <message>
-      <source>Folder for the files (created when missing); existing files of the same name are replaced.</source>
-      <translation>Pasta dos arquivos (criada se não existir); arquivos existentes com o mesmo nome são substituídos.</translation>
+      <source>waypoints</source>
+      <translation>pontos de passagem</translation>
+    </message>
+    <message>
+      <source>autopilot</source>
+      <translation>piloto automático</translation>
+    </message>
+    <message>
+      <source>Which files to write for each UAV: a QGroundControl .plan, a MAVLink .waypoints file (QGC WPL 110, read by Mission Planner and QGroundControl), or both (the default).</source>
+      <translation>Quais arquivos gravar para cada VANT: um .plan do QGroundControl, um arquivo .waypoints MAVLink (QGC WPL 110, lido pelo Mission Planner e pelo QGroundControl) ou ambos (o padrão).</translation>
+    </message>
+    <message>
+      <source>Folder for the mission files, one per UAV and format, named after the routes layer (created when missing); files of the same name there are replaced.</source>
+      <translation>Pasta dos arquivos de missão, um por VANT e formato, com o nome da camada de rotas (criada se não existir); arquivos de mesmo nome nela são substituídos.</translation>
     </message>
     <message>
       <source>File format</source>
@@ -576,32 +628,60 @@
       <translation>Planejar missão de cobertura multi-VANT</translation>
     </message>
     <message>
-      <source>Plans a minimum-time coverage mission for a team of camera UAVs (Avellar et al. 2015): sweep rows from the camera, altitude and overlap (eqs. 1–4), then the routing MILP of eqs. 5–16 decides how many UAVs to launch and which rows each flies, in which order and direction, given the operators' cumulative setup time t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, waypoints with times from mission start, and the rows with the UAV that flies them.</source>
-      <translation>Planeja uma missão de cobertura de tempo mínimo para uma equipe de VANTs com câmera (Avellar et al. 2015): traça as faixas a partir da câmera, da altura de voo e da sobreposição (eqs. 1–4); em seguida, o MILP de roteamento das eqs. 5–16 decide quantos VANTs lançar e quais faixas cada um percorre, em que ordem e sentido, considerando o tempo de preparação acumulado dos operadores, t_s·ceil(k/O), e a bateria de cada VANT. Gera as rotas na altura de voo, os pontos de passagem com os tempos contados do início da missão e as faixas com o VANT que percorre cada uma.</translation>
+      <source>Plans a minimum-time coverage mission for a team of camera UAVs: lays out the rows the camera needs, then decides how many UAVs to launch and which rows each flies, in which order and direction, so that the last UAV lands as early as possible, counting that each operator prepares one UAV at a time and that no flight outlasts its battery. Writes the routes at flight altitude, the waypoints with their times from mission start, the rows with the UAV that flies them and, optionally, the launch schedule and a KML for Google Earth; 'Export plan to autopilot mission files' turns the routes into missions for the ground station.</source>
+      <translation>Planeja uma missão de cobertura de tempo mínimo para uma equipe de VANTs com câmera: traça as faixas de que a câmera precisa e decide quantos VANTs lançar e quais faixas cada um percorre, em que ordem e direção, para que o último VANT pouse o mais cedo possível, levando em conta que cada operador prepara um VANT por vez e que nenhum voo ultrapassa a autonomia da bateria. Grava as rotas na altura de voo, os pontos de passagem com seus horários desde o início da missão, as faixas com o VANT que as percorre e, opcionalmente, o cronograma de lançamento e um KML para o Google Earth; 'Exportar plano para arquivos de missão do piloto automático' transforma as rotas em missões para a estação de solo.</translation>
     </message>
     <message>
-      <source>Where the UAVs take off and land (graph node 1). Pick it on the map or type 'x,y [EPSG:code]'.</source>
-      <translation>Onde os VANTs decolam e pousam (nó 1 do grafo). Escolha no mapa ou digite 'x,y [EPSG:code]'.</translation>
+      <source>Avellar et al. 2015. The rows are those of 'Compute coverage rows' (eqs. 1–4); the routing MILP of eqs. 5–16 runs on a graph whose node 1 is the base and whose row i joins nodes 2i and 2i + 1. It minimises the mission time, the latest landing max_k T_k (eqs. 5–6), over the M UAVs available; UAV k takes off after the cumulative setup d_k = t_s·ceil(k/O) (eq. 7), t_s the setup time and O the operators; its flight stays within its battery L_k (eq. 8); each row is flown whole, by one UAV (eqs. 9–12); AVOID_DIAGONALS adds constraints 13–14, and the optimiser chooses how many UAVs fly (eqs. 15–16). Balancing Iterative is the paper's second strategy (§3.2): fix the longest route, remove its UAV and rows, solve again for the rest; Weighted, its first, adds ρ·m or ρ·mean(T_k) to the objective. FORMULATION Strong starts from a constructive plan improved by local search and a lower bound from the setup and work structure, lists every set of rows a UAV could fly in a better plan, each with its quickest (Held–Karp) tour, and picks one set per UAV by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest UAV's rows with its neighbours' and solves a model in which each row is one cluster with a direction choice, or searches on. Paper solves eqs. 5–16 as published. Every plan is checked by an independent validator before anything is written.</source>
+      <translation>Avellar et al. 2015. As faixas são as de 'Calcular faixas de cobertura' (eqs. 1–4); o MILP de roteamento das eqs. 5–16 é resolvido num grafo cujo nó 1 é a base e cuja faixa i liga os nós 2i e 2i + 1. Ele minimiza o tempo de missão, o último pouso max_k T_k (eqs. 5–6), sobre os M VANTs disponíveis; o VANT k decola após a preparação acumulada d_k = t_s·ceil(k/O) (eq. 7), t_s o tempo de preparação e O os operadores; seu voo cabe na bateria L_k (eq. 8); cada faixa é percorrida inteira, por um só VANT (eqs. 9–12); AVOID_DIAGONALS acrescenta as restrições 13–14, e o otimizador escolhe quantos VANTs voam (eqs. 15–16). O balanceamento Iterativo é a segunda estratégia do artigo (§3.2): fixa a rota mais longa, retira seu VANT e suas faixas e resolve de novo para o restante; o Ponderado, a primeira, soma ρ·m ou ρ·mean(T_k) ao objetivo. A FORMULATION Forte parte de um plano construtivo melhorado por busca local e de um limite inferior tirado da estrutura de preparação e trabalho, lista todo conjunto de faixas que um VANT poderia percorrer num plano melhor, cada um com seu circuito mais rápido (Held–Karp), e escolhe um conjunto por VANT por particionamento em conjuntos, o que prova o ótimo; quando os conjuntos são demais, resolve de novo as faixas do último VANT junto com as dos vizinhos e resolve um modelo em que cada faixa é um agrupamento com escolha de direção, ou segue buscando. Artigo resolve as eqs. 5–16 como publicadas. Todo plano é conferido por um validador independente antes de qualquer gravação.</translation>
     </message>
     <message>
-      <source>One 3-D line per launched UAV at flight altitude, base to base: launch order, name, setup, launch, flight and landing minutes from mission start, length, rows and battery use.</source>
-      <translation>Uma linha 3D por VANT lançado, na altura de voo, da base à base: ordem de lançamento, nome, minutos de preparação, lançamento, voo e pouso contados do início da missão, comprimento, faixas e uso da bateria.</translation>
+      <source>routing</source>
+      <translation>roteamento</translation>
     </message>
     <message>
-      <source>Every turn point in flight order: UAV, sequence, kind (base, row_start = camera on, row_end = camera off), row, altitude and time from mission start.</source>
-      <translation>Cada ponto de curva na ordem de voo: VANT, sequência, tipo (base, row_start = câmera ligada, row_end = câmera desligada), faixa, altura e tempo desde o início da missão.</translation>
+      <source>multi-UAV</source>
+      <translation>multi-VANT</translation>
     </message>
     <message>
-      <source>The coverage rows with the UAV that flies each, its place in that UAV's route and the direction (forward = node_a to node_b).</source>
-      <translation>As faixas de cobertura com o VANT que percorre cada uma, sua posição na rota desse VANT e o sentido (forward = de node_a para node_b).</translation>
+      <source>fleet</source>
+      <translation>frota</translation>
     </message>
     <message>
-      <source>A table, one row per launched UAV: launch order, the operator who prepares it, when setup starts, take-off, landing, flight minutes and battery use (minutes from mission start).</source>
-      <translation>Uma tabela, com uma linha por VANT lançado: ordem de lançamento, o operador que o prepara, quando começa a preparação, decolagem, pouso, minutos de voo e uso da bateria (minutos contados do início da missão).</translation>
+      <source>schedule</source>
+      <translation>cronograma</translation>
     </message>
     <message>
-      <source>Optional: also write the plan as KML/KMZ, as 'Export plan to KML' does.</source>
-      <translation>Opcional: também grava o plano em KML/KMZ, como faz 'Exportar plano para KML'.</translation>
+      <source>optimisation</source>
+      <translation>otimização</translation>
+    </message>
+    <message>
+      <source>search and rescue</source>
+      <translation>busca e salvamento</translation>
+    </message>
+    <message>
+      <source>Where the UAVs take off and land: click it on the map or type 'x,y [EPSG:code]'. Put it where the crew really stands: every flight starts and ends there, so the way to the area and back counts in the mission time and the battery.</source>
+      <translation>Onde os VANTs decolam e pousam: clique no mapa ou digite 'x,y [EPSG:código]'. Coloque-o onde a equipe de fato fica: todo voo começa e termina ali, então a ida até a área e a volta contam no tempo de missão e na bateria.</translation>
+    </message>
+    <message>
+      <source>Where to save the routes: one 3-D line per launched UAV at flight altitude, base to base, with its launch order, name, setup, take-off, flight and landing minutes from mission start, length in metres, rows and battery use.</source>
+      <translation>Onde salvar as rotas: uma linha 3D por VANT lançado, na altura de voo, da base à base, com ordem de lançamento, nome, minutos de preparação, decolagem, voo e pouso desde o início da missão, comprimento em metros, faixas e uso da bateria.</translation>
+    </message>
+    <message>
+      <source>Where to save the turn points, in flight order: UAV, sequence, kind (base; row_start, camera on; row_end, camera off), row, altitude in metres and minutes from mission start.</source>
+      <translation>Onde salvar os pontos de curva, na ordem de voo: VANT, sequência, tipo (base; row_start, câmera ligada; row_end, câmera desligada), faixa, altura em metros e minutos desde o início da missão.</translation>
+    </message>
+    <message>
+      <source>Where to save the rows with the UAV that flies each, its place in that UAV's route and the direction flown (forward: from node_a to node_b).</source>
+      <translation>Onde salvar as faixas com o VANT que percorre cada uma, sua posição na rota desse VANT e a direção de voo (forward: de node_a para node_b).</translation>
+    </message>
+    <message>
+      <source>Optional table for the crew, one row per launched UAV: launch order, the operator who prepares it, when setup starts, take-off and landing (minutes from mission start), flight minutes and battery use.</source>
+      <translation>Tabela opcional para a equipe, uma linha por VANT lançado: ordem de lançamento, o operador que o prepara, início da preparação, decolagem e pouso (minutos desde o início da missão), minutos de voo e uso da bateria.</translation>
+    </message>
+    <message>
+      <source>Optional: also write the plan for Google Earth, as KML, or KMZ when the name ends in .kmz, as 'Export plan to KML (Google Earth)' does.</source>
+      <translation>Opcional: grava também o plano para o Google Earth, em KML, ou em KMZ quando o nome termina em .kmz, como faz 'Exportar plano para KML (Google Earth)'.</translation>
     </message>
     <message>
       <source>Laying out the coverage rows (eqs. 1–4)…</source>
@@ -664,8 +744,44 @@
       <translation>VANT {k} ({name}): {rows} faixas, decolagem em {launch:.1f} min, voo de {flight:.1f} min, pouso em {land:.1f} min, bateria {battery:.0f} %.</translation>
     </message>
     <message>
+      <source>Mission planning</source>
+      <translation>Planejamento de missão</translation>
+    </message>
+    <message>
+      <source>Export</source>
+      <translation>Exportação</translation>
+    </message>
+    <message>
+      <source>drone</source>
+      <translation>drone</translation>
+    </message>
+    <message>
+      <source>UAV</source>
+      <translation>VANT</translation>
+    </message>
+    <message>
+      <source>survey</source>
+      <translation>levantamento</translation>
+    </message>
+    <message>
+      <source>photogrammetry</source>
+      <translation>fotogrametria</translation>
+    </message>
+    <message>
+      <source>flight plan</source>
+      <translation>plano de voo</translation>
+    </message>
+    <message>
+      <source>aerial mapping</source>
+      <translation>mapeamento aéreo</translation>
+    </message>
+    <message>
       <source>Canceled by user.</source>
       <translation>Cancelado pelo usuário.</translation>
+    </message>
+    <message>
+      <source>Method</source>
+      <translation>Método</translation>
     </message>
     <message>
       <source>{label} ({name}) must be at least {limit:g}; it is {value:g}.</source>
@@ -692,52 +808,52 @@
       <translation>WAYPOINTS não tem nenhum ponto de passagem do VANT {k}: informe os pontos de passagem do mesmo plano de ROUTES.</translation>
     </message>
     <message>
-      <source>How many UAVs can be launched at most. The optimiser chooses how many to use (eqs. 15–16): with few operators, launching more can make the mission longer.</source>
-      <translation>Quantos VANTs podem ser lançados, no máximo. O otimizador escolhe quantos usar (eqs. 15–16): com poucos operadores, lançar mais VANTs pode deixar a missão mais longa.</translation>
+      <source>How many UAVs you have ready for this mission. The plan decides how many of them to launch: with few operators, launching more can make the mission longer, because each extra UAV waits for its setup. Typical: 2–4 (the default is 4).</source>
+      <translation>Quantos VANTs você tem prontos para esta missão. O plano decide quantos deles lançar: com poucos operadores, lançar mais pode alongar a missão, porque cada VANT a mais espera a sua preparação. Típico: 2–4 (o padrão é 4).</translation>
     </message>
     <message>
-      <source>People preparing and launching UAVs at the same time. UAV k takes off after t_s·ceil(k/O) (eq. 7).</source>
-      <translation>Pessoas preparando e lançando VANTs ao mesmo tempo. O VANT k decola após t_s·ceil(k/O) (eq. 7).</translation>
+      <source>How many people prepare and launch UAVs at the same time, each one UAV at a time. With one operator the UAVs take off one setup time apart; with two, two at a time. Typical: 1–2 (the default is 1).</source>
+      <translation>Quantas pessoas preparam e lançam VANTs ao mesmo tempo, cada uma um VANT por vez. Com um operador, os VANTs decolam com um tempo de preparação de intervalo; com dois, de dois em dois. Típico: 1–2 (o padrão é 1).</translation>
     </message>
     <message>
-      <source>Minutes one operator needs to prepare and launch one UAV (batteries, GPS fix, launch): t_s.</source>
-      <translation>Minutos de que um operador precisa para preparar e lançar um VANT (baterias, fix do GPS, lançamento): t_s.</translation>
+      <source>Minutes one operator needs to get one UAV into the air: battery, pre-flight checks, GPS fix, launch. Typical: 3–10 min (the default is 4 min).</source>
+      <translation>Minutos de que um operador precisa para pôr um VANT no ar: bateria, verificações pré-voo, sinal de GPS, lançamento. Típico: 3–10 min (o padrão é 4 min).</translation>
     </message>
     <message>
-      <source>Flight minutes one battery allows (L_k, eq. 8); setup time is not counted.</source>
-      <translation>Minutos de voo que uma bateria permite (L_k, eq. 8); o tempo de preparação não é contado.</translation>
+      <source>Minutes of flight one battery gives, from take-off to landing, with your safety reserve already taken off; time on the ground is not counted. No route is planned longer. Typical: 20–30 min for a multirotor (the default is 30 min), 45–90 min for a fixed wing.</source>
+      <translation>Minutos de voo que uma bateria permite, da decolagem ao pouso, já descontada a sua reserva de segurança; o tempo em solo não conta. Nenhuma rota é planejada mais longa. Típico: 20–30 min para um multirrotor (o padrão é 30 min), 45–90 min para uma asa fixa.</translation>
     </message>
     <message>
-      <source>Ground speed of every UAV along rows and transits, metres per second.</source>
-      <translation>Velocidade em relação ao solo de todos os VANTs, nas faixas e nos deslocamentos, em metros por segundo.</translation>
+      <source>Ground speed of every UAV along the rows and between them, in metres per second; keep it slow enough for sharp photos at your shutter speed. Typical: 5–12 m/s for a multirotor, 15–20 m/s for a small fixed wing (the default is 15 m/s).</source>
+      <translation>Velocidade em relação ao solo de todos os VANTs nas faixas e entre elas, em metros por segundo; mantenha-a baixa o bastante para fotos nítidas com a sua velocidade do obturador. Típico: 5–12 m/s para um multirrotor, 15–20 m/s para uma asa fixa pequena (o padrão é 15 m/s).</translation>
     </message>
     <message>
-      <source>Optional table, one row per UAV in launch order, with columns name, speed_ms and max_flight_min. When given it replaces UAVs available, speed and battery endurance.</source>
-      <translation>Tabela opcional, com uma linha por VANT na ordem de lançamento e as colunas name, speed_ms e max_flight_min. Quando informada, substitui VANTs disponíveis, velocidade de voo e autonomia da bateria.</translation>
+      <source>Optional table for a mixed fleet, one row per UAV in launch order, with columns name, speed_ms (m/s) and max_flight_min (minutes of battery), e.g. a CSV file of your aircraft. When given it replaces UAVs available, flight speed and battery endurance.</source>
+      <translation>Tabela opcional para uma frota mista, uma linha por VANT na ordem de lançamento, com as colunas name, speed_ms (m/s) e max_flight_min (minutos de bateria), por exemplo um arquivo CSV das suas aeronaves. Quando informada, substitui VANTs disponíveis, velocidade de voo e autonomia da bateria.</translation>
     </message>
     <message>
-      <source>Constraints 13–14: after a row, a UAV goes on to a row end on the same side (or home), never diagonally across the area, so photos are all taken flying along rows.</source>
-      <translation>Restrições 13–14: depois de uma faixa, o VANT segue para uma extremidade de faixa do mesmo lado (ou volta à base), nunca atravessa a área na diagonal; assim, todas as fotos são tiradas voando ao longo das faixas.</translation>
+      <source>After each row the UAV turns to a row end on the same side of the area (or flies home), never diagonally across it, so every photo is taken flying along a row and there are no sharp turns. Typical: on (the default); off can shorten the mission a little.</source>
+      <translation>Depois de cada faixa, o VANT faz a curva para uma extremidade de faixa do mesmo lado da área (ou volta para a base), nunca cruzando-a na diagonal, de modo que toda foto é tirada voando ao longo de uma faixa e não há curvas fechadas. Típico: ligado (o padrão); desligado pode encurtar um pouco a missão.</translation>
     </message>
     <message>
-      <source>Iterative fixes the longest route, removes its UAV and rows and solves again for the rest, so no UAV flies useless detours (§3.2). The weighted objectives are the paper's first strategy.</source>
-      <translation>O modo Iterativo fixa a rota mais longa, remove o VANT dela e suas faixas e resolve de novo para o restante, de modo que nenhum VANT faça desvios inúteis (§3.2). Os objetivos ponderados são a primeira estratégia do artigo.</translation>
+      <source>How the routes that do not set the mission time are tidied. Iterative (the default, right for most missions): once the longest route is fixed the others are planned again, so no UAV flies needless detours. None: only the longest route is optimised, the quickest to compute. Weighted: the mission time plus a penalty on the UAVs used or on their mean time.</source>
+      <translation>Como são arrumadas as rotas que não determinam o tempo de missão. Iterativo (o padrão, adequado à maioria das missões): fixada a rota mais longa, as outras são planejadas de novo, e nenhum VANT faz desvios inúteis. Nenhum: só a rota mais longa é otimizada, o mais rápido de calcular. Ponderado: o tempo de missão mais uma penalidade sobre os VANTs usados ou sobre o seu tempo médio.</translation>
     </message>
     <message>
-      <source>Strong starts from a fast constructive plan improved by local search and a lower bound from the setup and work structure, then lists every set of rows a UAV could fly in a better plan, each with its quickest tour, and picks one set per UAV: that proves the optimum. When the sets are too many it re-solves the latest UAV's rows with its neighbours', searches on, and solves a model where each row is one cluster with a direction choice; on the largest surveys the local search takes all the time left. It never returns a plan worse than its fast one. Paper solves the routing model exactly as Avellar et al. write it, which proves only small missions.</source>
-      <translation>O modo Forte parte de um plano construtivo rápido, melhorado por busca local, e de um limite inferior a partir da estrutura de preparação e de trabalho; em seguida lista todo conjunto de faixas que um VANT poderia voar num plano melhor, cada um com seu percurso mais rápido, e escolhe um conjunto por VANT: isso comprova o ótimo. Quando os conjuntos são numerosos demais, ele resolve de novo as faixas do VANT que pousa por último junto com as dos vizinhos, continua a busca e resolve um modelo em que cada faixa é um cluster com escolha de sentido; nos levantamentos maiores, a busca local usa todo o tempo restante. Ele nunca retorna um plano pior que o seu plano rápido. O modo Artigo resolve o modelo de roteamento exatamente como Avellar et al. o escrevem, o que só comprova a otimalidade de missões pequenas.</translation>
+      <source>How the optimiser models the mission. Strong (the default): a good plan within seconds, then proof of how close it is to the best possible; usually it proves the best plan outright up to about 20 rows, and it never returns a plan worse than its first one. Paper: the model exactly as Avellar et al. publish it, for comparison; within the time limit it proves only small missions.</source>
+      <translation>Como o otimizador modela a missão. Forte (o padrão): um bom plano em segundos e depois a prova de quão perto ele está do melhor possível; em geral prova o melhor plano até cerca de 20 faixas e nunca devolve um plano pior que o primeiro. Artigo: o modelo exatamente como Avellar et al. o publicam, para comparação; dentro do tempo limite só prova missões pequenas.</translation>
     </message>
     <message>
-      <source>HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP.</source>
-      <translation>O HiGHS (highspy) roda dentro do QGIS; o CBC é o solver que acompanha o PuLP.</translation>
+      <source>The optimisation engine. HiGHS (the default, from the highspy package) runs inside QGIS; CBC is the solver that comes with PuLP, for where highspy is not installed.</source>
+      <translation>O mecanismo de otimização. O HiGHS (o padrão, do pacote highspy) roda dentro do QGIS; o CBC é o solver que vem com o PuLP, para onde o highspy não estiver instalado.</translation>
     </message>
     <message>
-      <source>Seconds for the whole optimisation. A plan stopped by the limit is the best one found, reported with its status and gap, never called optimal.</source>
-      <translation>Segundos para toda a otimização. Um plano interrompido pelo limite é o melhor encontrado, informado com seu status e gap, e nunca é chamado de ótimo.</translation>
+      <source>Seconds the optimiser may spend on the whole plan. A plan stopped by the limit is the best one found, reported with its status and gap, never called optimal. Typical: 30–120 s (the default is 60 s); more for large surveys.</source>
+      <translation>Segundos que o otimizador pode gastar no plano inteiro. Um plano interrompido pelo limite é o melhor encontrado, informado com seu status e gap, nunca chamado de ótimo. Típico: 30–120 s (o padrão é 60 s); mais para levantamentos grandes.</translation>
     </message>
     <message>
-      <source>Stop when the plan is proven within this percentage of the best possible mission time.</source>
-      <translation>Parar quando for comprovado que o plano está dentro desta porcentagem do melhor tempo de missão possível.</translation>
+      <source>Stop as soon as the plan is proven within this percentage of the best possible mission time. Typical: 0 % (the default: search until optimal or out of time); 1–5 % to finish large surveys sooner.</source>
+      <translation>Para assim que o plano estiver comprovadamente dentro desta porcentagem do melhor tempo de missão possível. Típico: 0 % (o padrão: busca até o ótimo ou até acabar o tempo); 1–5 % para terminar antes levantamentos grandes.</translation>
     </message>
     <message>
       <source>UAVs available (M)</source>
@@ -852,48 +968,48 @@
       <translation>Envoltória convexa (como no artigo)</translation>
     </message>
     <message>
-      <source>Polygon layer of the area. Several polygons, multi-part polygons and holes are covered together in one plan. Any CRS: the geometry is worked in a local metric CRS (the layer's own when it is projected in metres with under 1 % scale error there, else the UTM zone of the area's centre) and written back in the layer's CRS.</source>
-      <translation>Camada de polígonos da área. Vários polígonos, polígonos multipartes e buracos são cobertos juntos em um único plano. Qualquer SRC: a geometria é processada em um SRC métrico local (o da própria camada, quando ela é projetada em metros com erro de escala inferior a 1 % na área; caso contrário, o fuso UTM do centro da área) e gravada de volta no SRC da camada.</translation>
+      <source>The field or search area to photograph: a polygon layer, typically a boundary drawn over imagery. Several polygons, multi-part polygons and holes are flown together in one plan. Any CRS: distances are worked in metres (in the layer's own CRS when it is a metric projection accurate there, else in the UTM zone of the area) and the results come back in the layer's CRS.</source>
+      <translation>O talhão ou a área de busca a fotografar: uma camada de polígonos, em geral um contorno desenhado sobre uma imagem. Vários polígonos, polígonos multipartes e buracos são voados juntos num só plano. Qualquer SRC: as distâncias são calculadas em metros (no próprio SRC da camada quando ele é uma projeção métrica precisa ali, senão na zona UTM da área) e os resultados voltam no SRC da camada.</translation>
     </message>
     <message>
-      <source>Width l of the camera's image sensor across the flight direction, in millimetres (eq. 1).</source>
-      <translation>Largura l do sensor de imagem da câmera, transversal à direção de voo, em milímetros (eq. 1).</translation>
+      <source>Width of the camera's image sensor, in millimetres, on the side that lies across the flight direction (see the camera's data sheet). With the focal length and the altitude it sets how wide a strip each row photographs. Typical: 6.17 mm for a 1/2.3" compact camera (the default), 13.2 mm for a 1" drone camera, about 23.5 mm for APS-C.</source>
+      <translation>Largura do sensor de imagem da câmera, em milímetros, no lado transversal à direção de voo (veja a ficha técnica da câmera). Com a distância focal e a altura, define a largura da faixa de terreno que cada faixa fotografa. Típico: 6,17 mm para uma câmera compacta de 1/2,3" (o padrão), 13,2 mm para uma câmera de drone de 1", cerca de 23,5 mm para APS-C.</translation>
     </message>
     <message>
-      <source>Focal length f of the lens, in millimetres (the real one, not the 35 mm equivalent).</source>
-      <translation>Distância focal f da lente, em milímetros (a real, não a equivalente em 35 mm).</translation>
+      <source>Real focal length of the lens, in millimetres, not the 35 mm equivalent many drone data sheets print. A longer lens photographs a narrower strip in more detail, so it needs more rows. Typical: 5.0 mm on a compact camera (the default), 8.8 mm on a 1" drone camera, 16–35 mm on a mirrorless camera.</source>
+      <translation>Distância focal real da lente, em milímetros, e não o equivalente em 35 mm que muitas fichas técnicas de drones trazem. Uma lente mais longa fotografa uma faixa mais estreita com mais detalhe e, por isso, precisa de mais faixas. Típico: 5,0 mm numa câmera compacta (o padrão), 8,8 mm numa câmera de drone de 1", 16–35 mm numa câmera mirrorless.</translation>
     </message>
     <message>
-      <source>Flying height H above the ground, in metres. The footprint across track is L = H·l/f (eq. 1).</source>
-      <translation>Altura de voo H acima do solo, em metros. A largura imageada transversal é L = H·l/f (eq. 1).</translation>
+      <source>Height above the take-off point at which the UAVs fly and photograph, in metres. 60–120 m is typical for mapping; higher covers more ground per row but gives coarser pixels. Mind the legal ceiling where you fly (often 120 m, the default).</source>
+      <translation>Altura acima do ponto de decolagem em que os VANTs voam e fotografam, em metros. 60–120 m é o típico para mapeamento; mais alto cobre mais terreno por faixa, mas dá pixels mais grosseiros. Respeite o teto legal onde você voa (muitas vezes 120 m, o padrão).</translation>
     </message>
     <message>
-      <source>Overlap s between the images of neighbouring rows, in percent, from 0 to less than 100 (eq. 2: rows are at most L·(1 − s) apart).</source>
-      <translation>Sobreposição s entre as imagens de faixas vizinhas, em porcentagem, de 0 a menos de 100 (eq. 2: as faixas ficam a no máximo L·(1 − s) umas das outras).</translation>
+      <source>How much the photos of neighbouring rows overlap, in percent (0 to under 100). More overlap means more rows, closer together, and a longer mission, but a sturdier mosaic. Typical: 60–70 % for photogrammetry and 3-D models, 20–30 % for a visual search or a quick look (the default is 30 %).</source>
+      <translation>Quanto as fotos de faixas vizinhas se sobrepõem, em porcentagem (de 0 a menos de 100). Mais sobreposição significa mais faixas, mais próximas, e uma missão mais longa, mas um mosaico mais robusto. Típico: 60–70 % para fotogrametria e modelos 3D, 20–30 % para uma busca visual ou uma visão rápida (o padrão é 30 %).</translation>
     </message>
     <message>
-      <source>Direction the rows are flown, in degrees clockwise from grid north. Leave empty for the automatic choice: rows perpendicular to the area's smallest width, the fewest rows and turns (§3.1). Set it to fly into the wind or along crop rows.</source>
-      <translation>Direção em que as faixas são percorridas, em graus no sentido horário a partir do norte da quadrícula. Deixe vazio para a escolha automática: faixas perpendiculares à menor largura da área, com o menor número de faixas e de curvas (§3.1). Defina-a para voar contra o vento ou ao longo das linhas de plantio.</translation>
+      <source>Heading the rows are flown along, in degrees clockwise from grid north: 0 gives north–south rows, 90 east–west rows. Leave it empty (the default) to let the plugin lay the rows across the area's smallest width, which gives the fewest rows and turns. Set it to fly into the wind, along crop rows or along a slope.</source>
+      <translation>Rumo ao longo do qual as faixas são voadas, em graus no sentido horário a partir do norte da quadrícula: 0 dá faixas norte–sul, 90 faixas leste–oeste. Deixe vazio (o padrão) para o complemento traçar as faixas transversais à menor largura da área, o que dá o menor número de faixas e curvas. Informe-o para voar contra o vento, ao longo das linhas de plantio ou ao longo de uma encosta.</translation>
     </message>
     <message>
-      <source>Exact: each sweep line is clipped to the real area, so concave areas and holes give split rows that never leave the area. Convex hull: the paper's method, a non-convex area is flown as its hull.</source>
-      <translation>Exata: cada linha de varredura é recortada pela área real, de modo que áreas côncavas e buracos geram faixas divididas que nunca saem da área. Envoltória convexa: o método do artigo; uma área não convexa é voada como sua envoltória.</translation>
+      <source>How the rows follow the outline. Exact (the default, right for most fields): rows stop at the boundary, so concave fields and holes (ponds, buildings) get split rows and nothing outside the area is flown. Convex hull: the area's outer envelope is flown, as in the paper: fewer, simpler rows, but the ground in the concavities is photographed too.</source>
+      <translation>Como as faixas seguem o contorno. Exata (o padrão, adequado à maioria dos talhões): as faixas param no limite, de modo que talhões côncavos e buracos (açudes, construções) recebem faixas divididas e nada fora da área é voado. Envoltória convexa: voa-se a envoltória externa da área, como no artigo: faixas em menor número e mais simples, mas o terreno nas concavidades também é fotografado.</translation>
     </message>
     <message>
-      <source>Height of the image sensor along the flight direction, in millimetres. With it the plan knows the along-track footprint, the photo spacing and the photo count.</source>
-      <translation>Altura do sensor de imagem ao longo da direção de voo, em milímetros. Com ela, o plano conhece o comprimento imageado longitudinal, o espaçamento entre fotos e o número de fotos.</translation>
+      <source>Height of the image sensor, in millimetres, on the side that lies along the flight direction (see the data sheet). With it the plan knows how far apart to take photos along each row: it writes that camera trigger distance into the mission files and counts the photos. Without it the mission files have no camera commands. Typical: 4.55 mm for a 1/2.3" sensor, 8.8 mm for a 1" sensor.</source>
+      <translation>Altura do sensor de imagem, em milímetros, no lado ao longo da direção de voo (veja a ficha técnica). Com ela o plano sabe a que distância tirar as fotos ao longo de cada faixa: grava essa distância de disparo da câmera nos arquivos de missão e conta as fotos. Sem ela os arquivos de missão não têm comandos de câmera. Típico: 4,55 mm para um sensor de 1/2,3", 8,8 mm para um sensor de 1".</translation>
     </message>
     <message>
-      <source>Image width in pixels across track; with it the ground sample distance (GSD) is reported.</source>
-      <translation>Largura da imagem em pixels, transversal à direção de voo; com ela, a distância de amostragem no solo (GSD) é informada.</translation>
+      <source>Width of one photo in pixels, across the flight direction. With it the plan reports the ground sample distance (GSD: the ground size of one pixel) at this altitude. Typical: 4608 px for a 16 MP compact camera, 5472 px for a 20 MP 1" camera.</source>
+      <translation>Largura de uma foto em pixels, transversal à direção de voo. Com ela o plano informa a distância de amostragem no solo (GSD: o tamanho de um pixel no terreno) nesta altura. Típico: 4608 px para uma câmera compacta de 16 MP, 5472 px para uma câmera de 1" de 20 MP.</translation>
     </message>
     <message>
-      <source>Overlap between consecutive photos along a row, in percent; sets the camera trigger distance (along-track footprint × (1 − front overlap)) when the sensor height is known.</source>
-      <translation>Sobreposição entre fotos consecutivas ao longo de uma faixa, em porcentagem; define a distância de disparo da câmera (comprimento imageado longitudinal × (1 − sobreposição frontal)) quando a altura do sensor é conhecida.</translation>
+      <source>How much consecutive photos along a row overlap, in percent (0 to under 100); it sets how often the camera triggers, and is used only when the sensor height is given. Typical: 70–80 % for photogrammetry (the default is 70 %), 50–60 % for a visual search.</source>
+      <translation>Quanto fotos consecutivas ao longo de uma faixa se sobrepõem, em porcentagem (de 0 a menos de 100); define com que frequência a câmera dispara e só é usada quando a altura do sensor é informada. Típico: 70–80 % para fotogrametria (o padrão é 70 %), 50–60 % para uma busca visual.</translation>
     </message>
     <message>
-      <source>Safety limit: an area, altitude and overlap that would make more rows than this stop with a message instead of planning for hours.</source>
-      <translation>Limite de segurança: uma área, altura de voo e sobreposição que gerariam mais faixas do que isto param com uma mensagem, em vez de ficar planejando por horas.</translation>
+      <source>Safety limit on the number of rows: an area, altitude and overlap that would need more stop with a message instead of planning for hours. The default, 2000 rows, is plenty for any real survey; a lower limit catches a wrong unit (feet, inches) early.</source>
+      <translation>Limite de segurança para o número de faixas: uma área, altura e sobreposição que exigiriam mais param com uma mensagem em vez de planejar por horas. O padrão, 2000 faixas, basta para qualquer levantamento real; um limite menor detecta cedo uma unidade errada (pés, polegadas).</translation>
     </message>
     <message>
       <source>Area to cover</source>

@@ -63,7 +63,7 @@ def geos_series(version: str) -> tuple[int, int] | None:
 
 GEOMETRY = (Requirement("shapely", "shapely>=2", min_major=2, since_min_major="get_coordinates"),
             Requirement("pyproj", "pyproj"))
-SOLVERS = (Requirement("pulp", "pulp>=2.8,<4"),)
+SOLVERS = (Requirement("pulp", "pulp>=2.8,<5"),)
 
 
 def missing(requirements) -> list[tuple[Requirement, str]]:

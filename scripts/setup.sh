@@ -9,7 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-DEBIAN_PACKAGES="qgis python3-qgis qgis-providers python3-venv python3-pip qttools5-dev-tools"
+# coinor-cbc: the CBC program PuLP 4 no longer bundles (the tests run both solvers).
+DEBIAN_PACKAGES="qgis python3-qgis qgis-providers python3-venv python3-pip qttools5-dev-tools coinor-cbc"
 QGIS_PYTHON=/usr/bin/python3
 
 missing_packages() {

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `make test-matrix`: `make test` inside Debian 13 (QGIS 3.40) and Debian sid (QGIS 3.44) chroots, as root.
+# `make test-matrix`: `make test` and `make demo` inside Debian 13 (QGIS 3.40) and Debian sid (QGIS 3.44)
+# chroots, as root: the README's two commands where most QGIS users are.
 #
 # Each chroot is built once with debootstrap from Debian's package registry and kept under
 # $UAVCOVERAGE_CHROOTS (default /var/cache/uavcoverage: outside the clone, so CI's fresh clone reuses
@@ -62,11 +63,11 @@ for suite in "${SUITES[@]}"; do
     carry_settings_in "$dir"
     copy_tree_in "$dir"
     qgis_version=$(chroot "$dir" dpkg-query -W -f='${Version}' qgis)
-    echo "== make test on Debian $suite (QGIS $qgis_version)"
+    echo "== make test and make demo on Debian $suite (QGIS $qgis_version)"
     # shellcheck disable=SC2046  # the PIP_* variables, one word each
     if chroot "$dir" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
             LANG=C.UTF-8 $(env | grep -E '^PIP_[A-Z_]+=' || true) \
-            bash -c 'cd /root/uavcoverage && make test'; then
+            bash -c 'cd /root/uavcoverage && make test && make demo'; then
         echo "== Debian $suite (QGIS $qgis_version): passed"
     else
         echo "== Debian $suite (QGIS $qgis_version): FAILED" >&2

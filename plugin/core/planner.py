@@ -398,7 +398,8 @@ def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], flee
     def node(waypoint: Waypoint) -> int:
         if waypoint.kind == BASE:
             return BASE_NODE
-        assert waypoint.row_id is not None  # _build_plan names the row of every row waypoint
+        # mypy narrowing, not a check: _build_plan names the row of every row waypoint
+        assert waypoint.row_id is not None  # nosec B101
         position = position_of[waypoint.row_id]
         return start_node(position) if waypoint.xy == rows[position - 1].start else end_node(position)
 

@@ -1,9 +1,14 @@
 """What every algorithm of the provider shares: naming, icon, help text, dependency checks, errors.
 
-Subclasses declare ``algorithm_id``, ``title``, ``summary`` and ``requirements``, add parameters with
-:meth:`UavAlgorithm.add`, and implement :meth:`UavAlgorithm.execute`. Errors the core raises in
-words (:class:`PlanningError`) reach the user as a ``QgsProcessingException`` with that text,
-never as a traceback.
+Subclasses declare ``algorithm_id``, ``title``, ``summary``, ``method``, ``requirements``, their toolbox
+group (``group_id``) and their own search ``keywords``, add parameters with :meth:`UavAlgorithm.add`, and
+implement :meth:`UavAlgorithm.execute`. Errors the core raises in words (:class:`PlanningError`) reach the
+user as a ``QgsProcessingException`` with that text, never as a traceback.
+
+The help has two places and says each thing once: ``shortHelpString`` (the dialog's side panel, the
+description of ``qgis_process help``) is the summary for the user and one *Method* paragraph in the
+paper's notation; each parameter's own help (its tooltip in the dialog, printed under it by
+``qgis_process help``) says what it does for the flight, in which unit, and a typical value.
 """
 
 from __future__ import annotations
@@ -15,7 +20,7 @@ from qgis.core import Qgis, QgsProcessingAlgorithm, QgsProcessingException, QgsP
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.errors import PlanningError, SolveCancelled
-from ..core.i18n import tr
+from ..core.i18n import tr, tr_noop
 from ..dependencies import GEOMETRY, refusal_message
 from .compat import FLAG_ADVANCED
 from .named_enum import NamedEnumParameter
@@ -23,6 +28,14 @@ from .styling import attach_post_processors, embed_default_styles
 
 ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                          "resources", "icon.svg")
+
+GROUPS = {"missionplanning": tr_noop("Mission planning"), "export": tr_noop("Export")}
+"""Toolbox group id → its name (translated when shown). Ids are stable: models and scripts may use them."""
+
+COMMON_TAGS = (tr_noop("drone"), tr_noop("UAV"), "UAS", tr_noop("survey"), tr_noop("photogrammetry"),
+               tr_noop("mission"), tr_noop("flight plan"), tr_noop("aerial mapping"))
+"""Search tags of every algorithm. Words go through tr_noop; names (UAS, KML, MAVLink ...) are the same in
+every language and stay plain."""
 
 
 def user_message(error: PlanningError) -> str:
@@ -59,6 +72,13 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     algorithm_id = ""
     title = ""
     summary = ""
+    """What the algorithm does, for the people who fly and use the survey (tr_noop)."""
+    method = ""
+    """The help's last paragraph (tr_noop): how it is done, in the paper's notation (eqs., t_s, O, L_k)."""
+    group_id = "missionplanning"
+    """A key of GROUPS."""
+    keywords: ClassVar[tuple[str, ...]] = ()
+    """Search tags of this algorithm besides COMMON_TAGS."""
     requirements = GEOMETRY
     styles: ClassVar[dict[str, str]] = {}
     """Output parameter name → style name in resources/styles (without .qml)."""
@@ -79,15 +99,29 @@ class UavAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(ICON_PATH)
 
+    def group(self):
+        return tr(GROUPS[self.group_id])
+
+    def groupId(self):
+        return self.group_id
+
+    def tags(self):
+        """The tags in the user's language, then the English ones a translation replaced, so that a search
+        finds an algorithm by either (the toolbox searches tags)."""
+        english = COMMON_TAGS + self.keywords
+        shown = [tr(tag) for tag in english]
+        return shown + [tag for tag in english if tag not in shown]
+
     def shortHelpString(self):
-        lines = [tr(self.summary), ""]
-        for param in self.parameterDefinitions():
-            if param.help():
-                lines.append(f"<b>{param.description()}</b> ({param.name()}): {param.help()}")
+        """The summary and the Method paragraph. Parameters are not repeated here: each explains itself in
+        its own help, which the dialog shows as its tooltip and ``qgis_process help`` prints under it."""
+        paragraphs = [tr(self.summary)]
         refusal = self.refusal()
         if refusal:
-            lines += ["", f"<b>{refusal}</b>"]
-        return "<br>".join(lines)
+            paragraphs.append(f"<b>{refusal}</b>")
+        if self.method:
+            paragraphs.append(f"<b>{tr('Method')}</b>: {tr(self.method)}")
+        return "<br><br>".join(paragraphs)
 
     def refusal(self) -> str | None:
         """Why this algorithm cannot run in this QGIS (a missing package, or shapely on another GEOS),
@@ -121,7 +155,8 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         return super().checkParameterValues(parameters, context)
 
     def add(self, param, help_text: str, advanced: bool = False):
-        """Add ``param`` with its help text (shown in the dialog and in ``qgis_process help``)."""
+        """Add ``param`` with its help text (its tooltip in the dialog, printed by ``qgis_process help``):
+        what it does for the flight, its unit, a typical value; no paper notation (that is ``method``)."""
         if isinstance(param, NamedEnumParameter):
             help_text = f"{help_text} {param.names_help()}"
         param.setHelp(help_text)

@@ -19,57 +19,66 @@ FLEET_COLUMNS = ("name", "speed_ms", "max_flight_min")
 
 def add_fleet_parameters(alg) -> None:
     alg.add(QgsProcessingParameterNumber("MAX_UAVS", tr("UAVs available (M)"), NUMBER_INTEGER, 4, minValue=1),
-            tr("How many UAVs can be launched at most. The optimiser chooses how many to use (eqs. 15–16): "
-               "with few operators, launching more can make the mission longer."))
+            tr("How many UAVs you have ready for this mission. The plan decides how many of them to launch: "
+               "with few operators, launching more can make the mission longer, because each extra UAV "
+               "waits for its setup. Typical: 2–4 (the default is 4)."))
     alg.add(QgsProcessingParameterNumber("OPERATORS", tr("Operators (O)"), NUMBER_INTEGER, 1, minValue=1),
-            tr("People preparing and launching UAVs at the same time. UAV k takes off after "
-               "t_s·ceil(k/O) (eq. 7)."))
+            tr("How many people prepare and launch UAVs at the same time, each one UAV at a time. With one "
+               "operator the UAVs take off one setup time apart; with two, two at a time. Typical: 1–2 (the "
+               "default is 1)."))
     alg.add(QgsProcessingParameterNumber("SETUP_TIME", tr("Setup time per UAV (min)"), NUMBER_DOUBLE, 4.0,
                                          minValue=0.0),
-            tr("Minutes one operator needs to prepare and launch one UAV (batteries, GPS fix, launch): t_s."))
+            tr("Minutes one operator needs to get one UAV into the air: battery, pre-flight checks, GPS fix, "
+               "launch. Typical: 3–10 min (the default is 4 min)."))
     alg.add(QgsProcessingParameterNumber("MAX_FLIGHT_TIME", tr("Battery endurance (min)"), NUMBER_DOUBLE,
                                          30.0, minValue=0.0),
-            tr("Flight minutes one battery allows (L_k, eq. 8); setup time is not counted."))
+            tr("Minutes of flight one battery gives, from take-off to landing, with your safety reserve "
+               "already taken off; time on the ground is not counted. No route is planned longer. Typical: "
+               "20–30 min for a multirotor (the default is 30 min), 45–90 min for a fixed wing."))
     alg.add(QgsProcessingParameterNumber("SPEED", tr("Flight speed (m/s)"), NUMBER_DOUBLE, 15.0,
                                          minValue=0.0),
-            tr("Ground speed of every UAV along rows and transits, metres per second."))
+            tr("Ground speed of every UAV along the rows and between them, in metres per second; keep it "
+               "slow enough for sharp photos at your shutter speed. Typical: 5–12 m/s for a multirotor, "
+               "15–20 m/s for a small fixed wing (the default is 15 m/s)."))
     alg.add(QgsProcessingParameterFeatureSource("FLEET", tr("Fleet table"), [SOURCE_TABLE], optional=True),
-            tr("Optional table, one row per UAV in launch order, with columns name, speed_ms and "
-               "max_flight_min. When given it replaces UAVs available, speed and battery endurance."))
+            tr("Optional table for a mixed fleet, one row per UAV in launch order, with columns name, "
+               "speed_ms (m/s) and max_flight_min (minutes of battery), e.g. a CSV file of your aircraft. "
+               "When given it replaces UAVs available, flight speed and battery endurance."))
     alg.add(QgsProcessingParameterBoolean("AVOID_DIAGONALS", tr("Avoid crossing the area between rows"),
                                           True),
-            tr("Constraints 13–14: after a row, a UAV goes on to a row end on the same side (or home), never "
-               "diagonally across the area, so photos are all taken flying along rows."))
+            tr("After each row the UAV turns to a row end on the same side of the area (or flies home), "
+               "never diagonally across it, so every photo is taken flying along a row and there are no "
+               "sharp turns. Typical: on (the default); off can shorten the mission a little."))
     alg.add(NamedEnumParameter("BALANCING", tr("Route balancing"), [
         tr("Iterative: every UAV's route optimal (the paper's second strategy)"),
         tr("None: only the longest route is optimised"),
         tr("Weighted: mission time + ρ·(UAVs used)"),
         tr("Weighted: mission time + ρ·(mean UAV time)")], BALANCING, defaultValue=0),
-            tr("Iterative fixes the longest route, removes its UAV and rows and solves again for the rest, "
-               "so no UAV flies useless detours (§3.2). The weighted objectives are the paper's first "
-               "strategy."))
+            tr("How the routes that do not set the mission time are tidied. Iterative (the default, right "
+               "for most missions): once the longest route is fixed the others are planned again, so no UAV "
+               "flies needless detours. None: only the longest route is optimised, the quickest to compute. "
+               "Weighted: the mission time plus a penalty on the UAVs used or on their mean time."))
     alg.add(NamedEnumParameter("FORMULATION", tr("MILP formulation"), [
         tr("Strong: fast plan, exact set partitioning, proven bounds (default)"),
         tr("Paper: eqs. 5–16 exactly as published")], FORMULATIONS, defaultValue=0),
-            tr("Strong starts from a fast constructive plan improved by local search and a lower bound from "
-               "the setup and work structure, then lists every set of rows a UAV could fly in a better plan, "
-               "each with its quickest tour, and picks one set per UAV: that proves the optimum. When the "
-               "sets are too many it re-solves the latest UAV's rows with its neighbours', searches on, and "
-               "solves a model where each row is one cluster with a direction choice; on the largest surveys "
-               "the local search takes all the time left. It never returns a plan worse than its fast one. "
-               "Paper solves the routing model exactly as Avellar et al. write it, which proves only small "
-               "missions."), advanced=True)
+            tr("How the optimiser models the mission. Strong (the default): a good plan within seconds, "
+               "then proof of how close it is to the best possible; usually it proves the best plan outright "
+               "up to about 20 rows, and it never returns a plan worse than its first one. Paper: the model "
+               "exactly as Avellar et al. publish it, for comparison; within the time limit it proves only "
+               "small missions."), advanced=True)
     alg.add(NamedEnumParameter("SOLVER", tr("MILP solver"), ["HiGHS", "CBC"], MILP_SOLVERS, defaultValue=0),
-            tr("HiGHS (highspy) runs inside QGIS; CBC is the solver bundled with PuLP."), advanced=True)
+            tr("The optimisation engine. HiGHS (the default, from the highspy package) runs inside QGIS; CBC "
+               "is the solver that comes with PuLP, for where highspy is not installed."), advanced=True)
     alg.add(QgsProcessingParameterNumber("TIME_LIMIT", tr("Solver time limit (s)"), NUMBER_DOUBLE, 60.0,
                                          minValue=1.0),
-            tr("Seconds for the whole optimisation. A plan stopped by the limit is the best one found, "
-               "reported with its status and gap, never called optimal."), advanced=True)
+            tr("Seconds the optimiser may spend on the whole plan. A plan stopped by the limit is the best "
+               "one found, reported with its status and gap, never called optimal. Typical: 30–120 s (the "
+               "default is 60 s); more for large surveys."), advanced=True)
     alg.add(QgsProcessingParameterNumber("MIP_GAP", tr("Accepted optimality gap (%)"), NUMBER_DOUBLE, 0.0,
                                          minValue=0.0, maxValue=100.0),
-            tr("Stop when the plan is proven within this percentage of the best possible mission time."),
-            advanced=True)
-
+            tr("Stop as soon as the plan is proven within this percentage of the best possible mission "
+               "time. Typical: 0 % (the default: search until optimal or out of time); 1–5 % to finish "
+               "large surveys sooner."), advanced=True)
 
 
 def read_fleet_table(source) -> tuple[Uav, ...]:

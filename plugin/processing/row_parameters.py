@@ -40,50 +40,68 @@ class RowSettings:
 def add_row_parameters(alg) -> None:
     """Declare INPUT, the camera, ALTITUDE, overlaps, SWEEP_ANGLE, AREA_MODE and MAX_ROWS on ``alg``."""
     alg.add(QgsProcessingParameterFeatureSource("INPUT", tr("Area to cover"), [SOURCE_POLYGON]),
-            tr("Polygon layer of the area. Several polygons, multi-part polygons and holes are covered "
-               "together in one plan. Any CRS: the geometry is worked in a local metric CRS (the layer's own "
-               "when it is projected in metres with under 1 % scale error there, else the UTM zone of the "
-               "area's centre) and written back in the layer's CRS."))
+            tr("The field or search area to photograph: a polygon layer, typically a boundary drawn over "
+               "imagery. Several polygons, multi-part polygons and holes are flown together in one plan. Any "
+               "CRS: distances are worked in metres (in the layer's own CRS when it is a metric projection "
+               "accurate there, else in the UTM zone of the area) and the results come back in the layer's "
+               "CRS."))
     alg.add(QgsProcessingParameterNumber("SENSOR_WIDTH", tr("Sensor width (mm)"), NUMBER_DOUBLE, 6.17,
                                          minValue=0.0),
-            tr("Width l of the camera's image sensor across the flight direction, in millimetres (eq. 1)."))
+            tr("Width of the camera's image sensor, in millimetres, on the side that lies across the flight "
+               "direction (see the camera's data sheet). With the focal length and the altitude it sets how "
+               "wide a strip each row photographs. Typical: 6.17 mm for a 1/2.3\" compact camera (the "
+               "default), 13.2 mm for a 1\" drone camera, about 23.5 mm for APS-C."))
     alg.add(QgsProcessingParameterNumber("FOCAL_LENGTH", tr("Focal length (mm)"), NUMBER_DOUBLE, 5.0,
                                          minValue=0.0),
-            tr("Focal length f of the lens, in millimetres (the real one, not the 35 mm equivalent)."))
+            tr("Real focal length of the lens, in millimetres, not the 35 mm equivalent many drone data "
+               "sheets print. A longer lens photographs a narrower strip in more detail, so it needs more "
+               "rows. Typical: 5.0 mm on a compact camera (the default), 8.8 mm on a 1\" drone camera, "
+               "16–35 mm on a mirrorless camera."))
     alg.add(QgsProcessingParameterNumber("ALTITUDE", tr("Flight altitude above ground (m)"), NUMBER_DOUBLE,
                                          120.0, minValue=0.0),
-            tr("Flying height H above the ground, in metres. The footprint across track is "
-               "L = H·l/f (eq. 1)."))
+            tr("Height above the take-off point at which the UAVs fly and photograph, in metres. 60–120 m is "
+               "typical for mapping; higher covers more ground per row but gives coarser pixels. Mind the "
+               "legal ceiling where you fly (often 120 m, the default)."))
     alg.add(QgsProcessingParameterNumber("SIDE_OVERLAP", tr("Side overlap (%)"), NUMBER_DOUBLE, 30.0,
                                          minValue=0.0, maxValue=99.9),
-            tr("Overlap s between the images of neighbouring rows, in percent, from 0 to less than 100 "
-               "(eq. 2: rows are at most L·(1 − s) apart)."))
+            tr("How much the photos of neighbouring rows overlap, in percent (0 to under 100). More overlap "
+               "means more rows, closer together, and a longer mission, but a sturdier mosaic. Typical: "
+               "60–70 % for photogrammetry and 3-D models, 20–30 % for a visual search or a quick look (the "
+               "default is 30 %)."))
     alg.add(QgsProcessingParameterNumber("SWEEP_ANGLE", tr("Row direction (degrees clockwise from north)"),
                                          NUMBER_DOUBLE, None, optional=True, minValue=-360.0, maxValue=360.0),
-            tr("Direction the rows are flown, in degrees clockwise from grid north. Leave empty for the "
-               "automatic choice: rows perpendicular to the area's smallest width, the fewest rows and turns "
-               "(§3.1). Set it to fly into the wind or along crop rows."))
+            tr("Heading the rows are flown along, in degrees clockwise from grid north: 0 gives north–south "
+               "rows, 90 east–west rows. Leave it empty (the default) to let the plugin lay the rows across "
+               "the area's smallest width, which gives the fewest rows and turns. Set it to fly into the "
+               "wind, along crop rows or along a slope."))
     alg.add(NamedEnumParameter("AREA_MODE", tr("Area mode"), area_mode_labels(), AREA_MODES, defaultValue=0),
-            tr("Exact: each sweep line is clipped to the real area, so concave areas and holes give split "
-               "rows that never leave the area. Convex hull: the paper's method, a non-convex area is flown "
-               "as its hull."))
+            tr("How the rows follow the outline. Exact (the default, right for most fields): rows stop at "
+               "the boundary, so concave fields and holes (ponds, buildings) get split rows and nothing "
+               "outside the area is flown. Convex hull: the area's outer envelope is flown, as in the paper: "
+               "fewer, simpler rows, but the ground in the concavities is photographed too."))
     alg.add(QgsProcessingParameterNumber("SENSOR_HEIGHT", tr("Sensor height (mm)"), NUMBER_DOUBLE, None,
                                          optional=True, minValue=0.0),
-            tr("Height of the image sensor along the flight direction, in millimetres. With it the plan "
-               "knows the along-track footprint, the photo spacing and the photo count."), advanced=True)
+            tr("Height of the image sensor, in millimetres, on the side that lies along the flight direction "
+               "(see the data sheet). With it the plan knows how far apart to take photos along each row: it "
+               "writes that camera trigger distance into the mission files and counts the photos. Without it "
+               "the mission files have no camera commands. Typical: 4.55 mm for a 1/2.3\" sensor, 8.8 mm "
+               "for a 1\" sensor."), advanced=True)
     alg.add(QgsProcessingParameterNumber("IMAGE_WIDTH", tr("Image width (px)"), NUMBER_INTEGER, None,
                                          optional=True, minValue=1),
-            tr("Image width in pixels across track; with it the ground sample distance (GSD) is reported."),
-            advanced=True)
+            tr("Width of one photo in pixels, across the flight direction. With it the plan reports the "
+               "ground sample distance (GSD: the ground size of one pixel) at this altitude. Typical: 4608 "
+               "px for a 16 MP compact camera, 5472 px for a 20 MP 1\" camera."), advanced=True)
     alg.add(QgsProcessingParameterNumber("FRONT_OVERLAP", tr("Front overlap (%)"), NUMBER_DOUBLE, 70.0,
                                          minValue=0.0, maxValue=99.9),
-            tr("Overlap between consecutive photos along a row, in percent; sets the camera trigger distance "
-               "(along-track footprint × (1 − front overlap)) when the sensor height is known."),
+            tr("How much consecutive photos along a row overlap, in percent (0 to under 100); it sets how "
+               "often the camera triggers, and is used only when the sensor height is given. Typical: "
+               "70–80 % for photogrammetry (the default is 70 %), 50–60 % for a visual search."),
             advanced=True)
     alg.add(QgsProcessingParameterNumber("MAX_ROWS", tr("Maximum number of rows"), NUMBER_INTEGER, 2000,
                                          minValue=1),
-            tr("Safety limit: an area, altitude and overlap that would make more rows than this stop with a "
-               "message instead of planning for hours."), advanced=True)
+            tr("Safety limit on the number of rows: an area, altitude and overlap that would need more stop "
+               "with a message instead of planning for hours. The default, 2000 rows, is plenty for any "
+               "real survey; a lower limit catches a wrong unit (feet, inches) early."), advanced=True)
 
 
 def photos_per_row(length_m: float, spacing_m: float | None) -> int | None:

@@ -28,10 +28,12 @@ PAPER_CAMERA = ["--SENSOR_WIDTH=6.17", "--FOCAL_LENGTH=5.0", "--ALTITUDE=120", "
 
 
 def build_plugin_zip(target: Path) -> Path:
-    """The installable zip, built by scripts/package.py exactly as ``make package`` builds it: the
-    committed tree (``git archive HEAD``) plus the compiled translations of i18n/."""
-    done = subprocess.run([sys.executable, str(REPO / "scripts" / "package.py"), str(target)],
-                          capture_output=True, text=True, check=False)
+    """The installable zip, built by scripts/package.py as ``make package`` builds it: the committed tree
+    (``git archive HEAD``) plus the compiled translations of i18n/. These tests test the committed tree,
+    so ``--allow-dirty``: during development uncommitted changes are left out (package.py lists them on
+    its stderr), and a clean CI clone has none."""
+    command = [sys.executable, str(REPO / "scripts" / "package.py"), "--allow-dirty", str(target)]
+    done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"scripts/package.py {target} failed ({done.returncode}):\n{done.stdout}\n"
                            f"{done.stderr}")

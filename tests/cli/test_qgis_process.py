@@ -69,7 +69,7 @@ def test_missing_python_packages_are_named_in_plain_words(tmp_path, sample_field
                       for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS", "OUTPUT_ROWS")), check=False)
     text = done.stdout + done.stderr
     assert done.returncode != 0
-    assert "pulp is not installed" in text and '"pulp>=2.8,<4"' in text
+    assert "pulp is not installed" in text and '"pulp>=2.8,<5"' in text
     assert "pip install" in text and "qpip" in text
     assert "Traceback" not in text
     assert not list(tmp_path.glob("output_*.gpkg"))

@@ -1,6 +1,10 @@
-"""Solver set-up, status words, bounds, warm starts, cancelling and the HiGHS banner."""
+"""Solver set-up, status words, bounds, warm starts, cancelling, the HiGHS banner, and PuLP's public API."""
+from __future__ import annotations
 
+import ast
 import os
+import pkgutil
+import re
 import subprocess
 import sys
 import tempfile
@@ -13,7 +17,8 @@ import numpy as np
 import pulp
 import pytest
 import uavcoverage
-from helpers import never
+from helpers import REPO, never
+from uavcoverage.plugin import dependencies
 from uavcoverage.plugin.core.errors import PlanningError, SolveCancelled
 from uavcoverage.plugin.core.routing import backends as solvers
 
@@ -21,7 +26,10 @@ SOLVER_NAMES = ["highs", "cbc"]
 
 
 def variable(problem, name, low=None, up=None, category=pulp.LpContinuous):
-    return problem.add_variable(name, low, up, category)
+    """A variable of ``problem``: PuLP 3.3 and 4 make it with ``add_variable``, PuLP 2.8 has none."""
+    if hasattr(problem, "add_variable"):
+        return problem.add_variable(name, low, up, category)
+    return pulp.LpVariable(name, low, up, category)
 
 
 def small_problem(sense=pulp.LpMinimize):
@@ -95,54 +103,84 @@ def test_a_start_solution_is_kept_when_the_solver_has_no_time(name):
     assert pulp.value(problem.objective) <= 0
 
 
-class ScriptedSolver(pulp.LpSolver):
-    """Reports a fixed pulp status, to check how :func:`solvers.solve` words it."""
+HIGHS = highspy.HighsModelStatus
+
+
+@pytest.mark.parametrize(("model_status", "incumbent", "word"), [
+    (HIGHS.kOptimal, True, "optimal"),
+    (HIGHS.kTimeLimit, True, "time limit"),
+    (HIGHS.kInterrupt, True, "time limit"),
+    (HIGHS.kSolutionLimit, True, "time limit"),          # PuLP 3 maps no word to it: ours does
+    (HIGHS.kTimeLimit, False, "no solution"),           # stopped before the first incumbent
+    (HIGHS.kInterrupt, False, "no solution"),
+    (HIGHS.kInfeasible, False, "infeasible"),
+    (HIGHS.kUnboundedOrInfeasible, False, "infeasible"),
+    (HIGHS.kUnbounded, True, "no solution"),
+    (HIGHS.kSolveError, False, "no solution"),
+])
+def test_highs_statuses_become_our_words(model_status, incumbent, word):
+    assert solvers.highs_status(model_status, incumbent) == word
+
+
+@pytest.mark.parametrize(("first_line", "word", "has_solution"), [
+    ("Optimal - objective value 6.00000000", "optimal", True),
+    ("Optimal (within gap tolerance) - objective value -4101.00000000", "optimal", True),
+    ("Stopped on time - objective value -4093.00000000", "time limit", True),
+    ("Stopped on iterations - objective value 12.00000000", "time limit", True),
+    ("Stopped on time (no integer solution - continuous used) - objective value -4200.1", "no solution",
+     False),
+    ("Infeasible - objective value 3.50000000", "infeasible", False),
+    ("Integer infeasible - objective value 3.50000000", "infeasible", False),
+    ("Unbounded - objective value 0", "no solution", False),
+    ("", "no solution", False),
+])
+def test_cbc_solution_files_become_our_words(first_line, word, has_solution):
+    assert solvers.cbc_status(first_line) == (word, has_solution)
+
+
+def test_cbc_refuses_a_maximisation():
+    problem, _, _ = small_problem(pulp.LpMaximize)
+    with pytest.raises(ValueError, match="minimisations only"):
+        solvers.solve(problem, solvers.make_solver("cbc", 10.0, 0.0, never))
+
+
+class Scripted(pulp.LpSolver):
+    """Says a fixed outcome, to check what :func:`solvers.solve` makes of it."""
 
     name = label = "scripted"
 
-    def __init__(self, status, sol_status, incumbent):
+    def __init__(self, word="optimal"):
         super().__init__(msg=False)
-        self.status, self.sol_status, self.incumbent = status, sol_status, incumbent
+        self.word = word
 
     def available(self):
         return True
 
     def actualSolve(self, lp, **kwargs):
-        lp.assignStatus(self.status, self.sol_status)
-        return self.status
+        return None
 
     def is_canceled(self):
         return False
 
-    def has_incumbent(self, lp):
-        return self.incumbent
-
-    def best_bound(self, lp):
-        return -1.0
+    def outcome(self, lp):
+        return self.word, -1.0
 
 
-@pytest.mark.parametrize(("status", "sol_status", "incumbent", "word"), [
-    (pulp.LpStatusOptimal, pulp.LpSolutionOptimal, True, "optimal"),
-    (pulp.LpStatusOptimal, pulp.LpSolutionIntegerFeasible, True, "time limit"),
-    (pulp.LpStatusOptimal, pulp.LpSolutionIntegerFeasible, False, "no solution"),  # interrupted, no plan
-    (pulp.LpStatusNotSolved, pulp.LpSolutionNoSolutionFound, False, "no solution"),
-    (pulp.LpStatusInfeasible, pulp.LpSolutionInfeasible, False, "infeasible"),
-])
-def test_pulp_statuses_become_our_words(status, sol_status, incumbent, word):
+@pytest.mark.parametrize("word", ["optimal", "time limit", "infeasible", "no solution"])
+def test_a_bound_is_kept_only_beside_a_plan(word):
     problem, _, _ = small_problem()
-    outcome = solvers.solve(problem, ScriptedSolver(status, sol_status, incumbent))
-    assert outcome.status == word
-    assert outcome.bound == (-1.0 if word in ("optimal", "time limit") else None)
+    outcome = solvers.solve(problem, Scripted(word))
+    assert outcome == solvers.SolveOutcome(word, -1.0 if word in ("optimal", "time limit") else None)
 
 
 def test_a_crashing_solver_is_reported_naming_the_solver_parameter():
-    class Crashing(ScriptedSolver):
+    class Crashing(Scripted):                          # fails the way PuLP's command-line solvers do
         def actualSolve(self, lp, **kwargs):
             raise pulp.PulpSolverError("Pulp: Error while executing")
 
     problem, _, _ = small_problem()
     with pytest.raises(PlanningError) as caught:
-        solvers.solve(problem, Crashing(pulp.LpStatusNotSolved, pulp.LpSolutionNoSolutionFound, False))
+        solvers.solve(problem, Crashing())
     assert caught.value.parameter == "SOLVER" and "scripted" in str(caught.value)
 
 
@@ -196,7 +234,8 @@ def test_missing_cbc_says_what_to_install(monkeypatch):
     assert solvers.available_solvers() == ["highs"]
     with pytest.raises(PlanningError) as caught:
         solvers.make_solver("cbc", 10.0, 0.0, never)
-    assert caught.value.parameter == "SOLVER" and "pip install pulp" in str(caught.value)
+    assert caught.value.parameter == "SOLVER" and "coinor-cbc" in str(caught.value)
+    assert "pip install \"pulp[cbc]\"" in str(caught.value)
 
 
 def test_the_highs_banner_is_silenced():
@@ -211,3 +250,143 @@ def test_the_highs_banner_is_silenced():
                             timeout=60, check=False)
     assert result.returncode == 0, result.stderr
     assert result.stdout == "done\n"
+
+
+# PuLP's public API is the ``pulp`` namespace and ``pulp.apis`` (its solver classes); its modules
+# (pulp.apis.coin_api, pulp.pulp, pulp.constants …) and underscored names are its own business and move
+# between releases: PuLP 4 renamed every pulp.apis.*_api module, which broke a plugin importing one.
+PUBLIC_MODULES = {"pulp", "pulp.apis"}
+
+
+def private_pulp_uses(source: str) -> list[str]:
+    """Each import, attribute path or keyword of ``source`` reaching past PuLP's public API, as text."""
+    tree = ast.parse(source)
+    aliases = set()                                   # the names PuLP's public modules go by here
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.split(".")[0] == "pulp":
+                    if alias.name not in PUBLIC_MODULES:
+                        found.append(f"import {alias.name}")
+                    aliases.add(alias.asname or "pulp")
+        elif (isinstance(node, ast.ImportFrom) and node.level == 0
+              and (node.module or "").split(".")[0] == "pulp"):
+            if node.module not in PUBLIC_MODULES:
+                found.append(f"from {node.module} import …")
+                continue
+            found += [f"from {node.module} import {alias.name}" for alias in node.names
+                      if not _public_name(node.module, alias.name)]
+    for node in ast.walk(tree):
+        path = _attribute_path(node)
+        if path and path[0] in aliases and not _public_path(path[1:]):
+            found.append(".".join(["pulp", *path[1:]]))
+        if isinstance(node, ast.Call):
+            found += _private_in_call(node, aliases)
+    return sorted(set(found))
+
+
+def _private_in_call(node: ast.Call, aliases: set[str]) -> list[str]:
+    """``pulp.X(…, _hidden=…)`` keywords, and ``getattr(pulp…, "_name")`` and the like."""
+    found = []
+    called = _attribute_path(node.func)
+    if called and called[0] in aliases:               # pulp.LpVariable(…, _skip_v4_deprecation=True)
+        found += [f"{'.'.join(['pulp', *called[1:]])}({k.arg}=…)" for k in node.keywords
+                  if k.arg and _private(k.arg)]
+    if (isinstance(node.func, ast.Name) and node.func.id in ("getattr", "hasattr", "setattr")
+            and len(node.args) >= 2 and isinstance(node.args[1], ast.Constant)
+            and isinstance(node.args[1].value, str)):
+        target = _attribute_path(node.args[0]) or ([node.args[0].id] if isinstance(node.args[0], ast.Name)
+                                                   else None)
+        if target and target[0] in aliases and not _public_path([*target[1:], node.args[1].value]):
+            found.append(".".join(["pulp", *target[1:], node.args[1].value]))
+    return found
+
+
+def _private(name: str) -> bool:
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def _attribute_path(node) -> list[str] | None:
+    """``a.b.c`` as ["a", "b", "c"], else None."""
+    parts = []
+    while isinstance(node, ast.Attribute):
+        parts.append(node.attr)
+        node = node.value
+    if not isinstance(node, ast.Name) or not parts:
+        return None
+    return [node.id, *reversed(parts)]
+
+
+def _public_name(module: str, name: str) -> bool:
+    """``from module import name`` is public: no underscore, an attribute of the installed PuLP's
+    ``module`` (a name that a supported release lacks breaks there), and none of PuLP's modules."""
+    return (not _private(name) and hasattr(sys.modules[module], name)
+            and f"{module}.{name}" not in pulp_modules())
+
+
+def _public_path(parts: list[str]) -> bool:
+    """``pulp.<parts>`` stays public: no underscore, and through no module but pulp and pulp.apis."""
+    dotted = ["pulp", *parts]
+    modules = {".".join(dotted[:n]) for n in range(2, len(dotted) + 1)} & pulp_modules()
+    return not any(_private(part) for part in parts) and modules <= PUBLIC_MODULES
+
+
+def pulp_modules() -> set[str]:
+    """Every module and package of the installed PuLP by dotted name, found without importing them."""
+    names, packages = set(), [("pulp", list(pulp.__path__))]
+    while packages:
+        prefix, paths = packages.pop()
+        for info in pkgutil.iter_modules(paths, prefix + "."):
+            names.add(info.name)
+            if info.ispkg:
+                leaf = info.name.rsplit(".", 1)[1]
+                packages.append((info.name, [os.path.join(path, leaf) for path in paths]))
+    return names
+
+
+def plugin_sources():
+    return sorted((REPO / "plugin").rglob("*.py"))
+
+
+@pytest.mark.parametrize("snippet", [
+    "from pulp.apis import coin_api",                 # PuLP 3's CBC wrapper module (gone in PuLP 4)
+    "from pulp.apis import no_such_name",             # not on this release: breaks here
+    "from pulp.apis.core import LpSolver_CMD",
+    "import pulp.apis.core",
+    "from pulp import _rustcore",
+    "import pulp\npulp.apis.core.subprocess = None",   # replacing a module inside PuLP
+    "import pulp as lp\nlp.constants.LpStatus",
+    "import pulp\npulp._rustcore.Model",
+    "import pulp\nx = pulp.LpVariable('x', _skip_v4_deprecation=True)",   # PuLP 3.3's hidden keyword
+    "import pulp\ngetattr(pulp.PULP_CBC_CMD, '_permissions_ok', True)",
+    "import pulp\nhasattr(pulp, '_rustcore')",
+])
+def test_the_private_pulp_check_catches_private_uses(snippet):
+    assert private_pulp_uses(snippet)
+
+
+def test_the_private_pulp_check_lets_the_public_api_through():
+    assert private_pulp_uses(
+        "import pulp\nfrom pulp import LpProblem, PulpSolverError\nfrom pulp.apis import HiGHS\n"
+        "pulp.HiGHS.buildSolverModel\ngetattr(pulp, 'PULP_CBC_CMD', None)\npulp.__version__\n") == []
+
+
+def test_no_plugin_module_uses_private_pulp_api():
+    found = {str(path.relative_to(REPO)): uses for path in plugin_sources()
+             if (uses := private_pulp_uses(path.read_text(encoding="utf-8")))}
+    assert not found, f"private PuLP API (works on one release only): {found}"
+
+
+def requirement_lines(name: str) -> list[str]:
+    lines = (REPO / name).read_text(encoding="utf-8").splitlines()
+    return [line.split("#")[0].strip() for line in lines if re.match(r"\s*pulp\b", line)]
+
+
+def test_the_tested_pulp_is_inside_the_range_the_plugin_asks_for():
+    (spec,) = requirement_lines("requirements.txt")
+    assert dependencies.SOLVERS[0].pip_spec == spec  # what the missing-package message tells the user
+    release = tuple(int(part) for part in re.findall(r"\d+", pulp.__version__)[:2])
+    for operator, version in re.findall(r"(>=|<)\s*([\d.]+)", spec):
+        bound = tuple(int(part) for part in version.split(".")[:2])
+        assert (release >= bound) if operator == ">=" else (release < bound), (pulp.__version__, spec)

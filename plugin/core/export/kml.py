@@ -7,7 +7,7 @@ base sit outside the folders, on the ground.
 from __future__ import annotations
 
 import os
-import xml.etree.ElementTree as ET
+import xml.etree.ElementTree as ET  # nosec B405  # used only to WRITE KML; the plugin parses no XML with it
 import zipfile
 from collections.abc import Iterable
 from pathlib import Path

@@ -34,18 +34,10 @@ import numpy as np
 import pulp
 
 from ..iterate import pairwise
-from .backends import ProgressHook, SolveOutcome, make_solver, solve
+from .backends import ProgressHook, SolveOutcome, make_solver, new_variable, solve
 from .budget import BINARY_ON
 from .graph import BASE_NODE, end_node, least_total_flight, row_count, start_node
 from .instance import DEFAULT_RHO, INFEASIBLE, NO_SOLUTION, OBJECTIVES, RoutingInstance, RoutingResult
-
-
-def _variable(problem: pulp.LpProblem, name: str, low: float | None, up: float | None, category: str):
-    """A variable of ``problem``, with pulp ≥ 3.3's ``add_variable`` when it exists (pulp 2 lacks it)."""
-    add = getattr(problem, "add_variable", None)
-    if add is not None:
-        return add(name, low, up, category)
-    return pulp.LpVariable(name, low, up, category)
 
 
 class _Model:
@@ -82,12 +74,13 @@ class _Model:
         """X of every arc i ≠ j and UAV, V (eq. 5), d (eq. 7), u (eq. 11, 1 … N − 1) and m (eqs. 15–16)."""
         problem, slots, nodes = self.problem, self.slots, self.nodes
         self.arcs = [(i, j) for i in range(nodes) for j in range(nodes) if i != j]
-        self.x = {(k, i, j): _variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
+        self.x = {(k, i, j): new_variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
                   for k in range(slots) for i, j in self.arcs}
-        self.longest = _variable(problem, "V", 0, None, pulp.LpContinuous)
-        self.delay = [_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
-        self.order = {i: _variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger) for i in range(1, nodes)}
-        self.launched = _variable(problem, "m", 0, slots, pulp.LpInteger)
+        self.longest = new_variable(problem, "V", 0, None, pulp.LpContinuous)
+        self.delay = [new_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
+        self.order = {i: new_variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger)
+                      for i in range(1, nodes)}
+        self.launched = new_variable(problem, "m", 0, slots, pulp.LpInteger)
 
     def _build_flights(self) -> None:
         """``flight[k]`` = Σ C_ij·X_ij^k, ``leaves_base[k]`` = Σ_j X_0j^k (UAV k launches) and

@@ -279,7 +279,8 @@ def _search(run: _Solve) -> None:
         return
     searched = heuristic_tours(instance, seconds, settings.is_canceled, target_s=run.lower,
                                on_plan=run.news([run.start]), initial_tours=run.start, persist=not milp)
-    assert searched is not None  # heuristic_tours returns None only without initial_tours
+    # mypy narrowing, not a check: heuristic_tours returns None only without initial_tours
+    assert searched is not None  # nosec B101
     if instance.mission_time(searched) < instance.mission_time(run.start):
         run.start = canonical_tours(instance, searched)
 

@@ -31,7 +31,7 @@ import pulp
 
 from ..errors import SolveCancelled
 from ..iterate import pairwise
-from .backends import ProgressHook, make_solver, solve
+from .backends import ProgressHook, make_solver, new_variable, solve, weighted_sum
 from .budget import MILP_MIN_S, TOLERANCE
 from .graph import row_count
 from .held_karp import TooManyTours, TourTable, quickest_tour, tour_table
@@ -115,14 +115,14 @@ class _Master:
     def __init__(self, instance: RoutingInstance, columns: list[list[_Column]]):
         rows, slots = row_count(instance.node_count), instance.slot_count
         problem = pulp.LpProblem("coverage_partition", pulp.LpMinimize)
-        longest = pulp.LpVariable("V", lowBound=0)
+        longest = new_variable(problem, "V", 0)
         problem += longest
         chosen: list[dict[pulp.LpVariable, _Column]] = []
         covering: list[list[pulp.LpVariable]] = [[] for _ in range(rows)]
         for k, own_columns in enumerate(columns):
             own = {}
             for index, column in enumerate(own_columns):
-                var = pulp.LpVariable(f"t_{k}_{index}", cat=pulp.LpBinary)
+                var = new_variable(problem, f"t_{k}_{index}", category=pulp.LpBinary)
                 own[var] = column
                 for r in range(rows):
                     if column.mask >> r & 1:
@@ -133,15 +133,15 @@ class _Master:
             problem += pulp.lpSum(vars_r) == 1, f"row_{r}"
         for k in range(slots):
             problem += launched[k] <= (1 if k == 0 else launched[k - 1]), f"launch_order_{k}"
-            flight = pulp.LpAffineExpression({var: column.flight for var, column in chosen[k].items()})
+            flight = weighted_sum({var: column.flight for var, column in chosen[k].items()})
             problem += longest >= float(instance.setup_delays[k]) * launched[k] + flight, f"time_{k}"
         problem += launched[0] == 1, "first_uav_launches"
         if instance.uav_count is not None:
             problem += pulp.lpSum(launched) == instance.uav_count, "forced_count"
         for batch in instance.interchangeable_batches():
             for a, b in pairwise(batch):
-                low_a = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[a].items()})
-                low_b = pulp.LpAffineExpression({v: _lowest_row(c.mask) for v, c in chosen[b].items()})
+                low_a = weighted_sum({v: _lowest_row(c.mask) for v, c in chosen[a].items()})
+                low_b = weighted_sum({v: _lowest_row(c.mask) for v, c in chosen[b].items()})
                 problem += low_b >= low_a + 1 - rows * (1 - launched[b]), f"batch_order_{a}"
         self.problem, self.chosen = problem, chosen
 
@@ -188,7 +188,8 @@ def solve_by_partition(instance: RoutingInstance, known: tuple[tuple[int, ...], 
     if outcome.status == NO_SOLUTION and known is None:
         return RoutingResult((), None, None, NO_SOLUTION)
     if outcome.status == NO_SOLUTION:
-        assert known is not None and ceiling is not None  # None returned above; ceiling is known's time
+        # mypy narrowing, not a check: None returned above; ceiling is known's time
+        assert known is not None and ceiling is not None  # nosec B101
         bound = None if outcome.bound is None else min(outcome.bound, ceiling)
         return RoutingResult(known, ceiling, bound, TIME_LIMIT)
     tours = master.tours(instance)

@@ -40,7 +40,7 @@ import numpy as np
 import pulp
 
 from ..iterate import pairwise
-from .backends import SolveOutcome
+from .backends import SolveOutcome, new_variable, weighted_sum
 from .bounds import least_flights
 from .budget import BINARY_ON, TOLERANCE
 from .graph import BASE_NODE, enters_at_start, pass_nodes, path_time, position_of, row_count
@@ -133,16 +133,16 @@ class _StrongModel:
         order u of every row (eq. 11), 1 … R."""
         slots, rows, binary = self.instance.slot_count, self.rows, pulp.LpBinary
         self.after = ((1,), (0,)) if self.instance.avoid_diagonals else ((0, 1), (0, 1))
-        self.go = {(k, r, o): pulp.LpVariable(f"go_{k}_{r}_{o}", cat=binary)
+        self.go = {(k, r, o): new_variable(self.problem, f"go_{k}_{r}_{o}", category=binary)
                    for k in range(slots) for r in range(rows) for o in (0, 1)}
-        self.home = {(k, r, o): pulp.LpVariable(f"home_{k}_{r}_{o}", cat=binary)
+        self.home = {(k, r, o): new_variable(self.problem, f"home_{k}_{r}_{o}", category=binary)
                      for k in range(slots) for r in range(rows) for o in (0, 1)}
-        self.x = {(k, r, o, q, p): pulp.LpVariable(f"x_{k}_{r}_{o}_{q}_{p}", cat=binary)
+        self.x = {(k, r, o, q, p): new_variable(self.problem, f"x_{k}_{r}_{o}_{q}_{p}", category=binary)
                   for k in range(slots) for r in range(rows) for o in (0, 1)
                   for q in range(rows) if q != r for p in self.after[o]}
-        self.z = [pulp.LpVariable(f"z_{k}", cat=binary) for k in range(slots)]
-        self.longest = pulp.LpVariable("V", lowBound=0)
-        self.order = [pulp.LpVariable(f"u_{r}", lowBound=1, upBound=rows) for r in range(rows)]
+        self.z = [new_variable(self.problem, f"z_{k}", category=binary) for k in range(slots)]
+        self.longest = new_variable(self.problem, "V", 0)
+        self.order = [new_variable(self.problem, f"u_{r}", 1, rows) for r in range(rows)]
 
     def _index_legs(self) -> None:
         """The legs into and out of every pass of a UAV, between every ordered pair of rows (all
@@ -178,7 +178,7 @@ class _StrongModel:
                             for p in after[o]:
                                 c = entry[q][p]
                                 terms[self.x[k, r, o, q, p]] = own[b, c] + own[c, exit_[q][p]]
-            self.flight.append(pulp.LpAffineExpression({var: float(c) for var, c in terms.items() if c != 0}))
+            self.flight.append(weighted_sum({var: float(c) for var, c in terms.items() if c != 0}))
         self.land = [self.flight[k] + float(self.instance.setup_delays[k]) * self.z[k]
                      for k in range(self.instance.slot_count)]
 

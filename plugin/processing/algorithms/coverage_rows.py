@@ -21,17 +21,30 @@ class CoverageRowsAlgorithm(UavAlgorithm):
     algorithm_id = "coveragerows"
     title = tr_noop("Compute coverage rows")
     styles: ClassVar[dict[str, str]] = {"OUTPUT": "coverage_rows"}
-    summary = tr_noop("Lays out the sweep rows a camera UAV flies to cover an area (Avellar et al. 2015, "
-               "§3.1): footprint L = H·l/f (eq. 1), N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2) spaced "
-               "d_l = h_min / N_l (eq. 3), row i at i·d_l − d_l/2 across the area (eq. 4), perpendicular to "
-               "its smallest width unless a row direction is given.")
+    summary = tr_noop("Lays out the parallel rows a camera UAV flies to photograph a whole area with the "
+                      "side overlap asked for, without planning the flights: how many rows, how far apart, "
+                      "how wide a strip each photo covers and, with the image width, the ground size of a "
+                      "pixel. Try altitudes, cameras and overlaps here before planning the mission.")
+    method = tr_noop("Avellar et al. 2015, §3.1. The footprint across track is L = H·l/f (eq. 1): altitude "
+                     "H, sensor width l, focal length f. The area's width h_min across the rows (its minimum "
+                     "width, by rotating calipers, unless a row direction is given) takes "
+                     "N_l = ceil(h_min / (L·(1 − s))) rows (eq. 2), s the side overlap, spaced "
+                     "d_l = h_min / N_l (eq. 3), row i on the line y_i = i·d_l − d_l/2 (eq. 4). In exact "
+                     "mode each line is clipped to the area, so one line may carry several rows; convex "
+                     "hull mode covers the hull, as the paper does. Row i joins the graph nodes "
+                     "node_a = 2i and node_b = 2i + 1 (the base is node 1). With the sensor height h_s the "
+                     "photos along a row are H·h_s/f·(1 − front overlap) apart; the GSD is "
+                     "100·H·l/(f·image width) cm.")
+    keywords: ClassVar[tuple[str, ...]] = (tr_noop("coverage"), tr_noop("rows"), tr_noop("sweep"),
+                                           tr_noop("overlap"), tr_noop("footprint"), "GSD", tr_noop("camera"),
+                                           tr_noop("agriculture"))
 
     def initAlgorithm(self, config=None):
         add_row_parameters(self)
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", tr("Coverage rows"), SOURCE_LINE),
-                 tr("One line per row, in the layer's CRS: row_id, its graph nodes node_a = 2i and "
-                    "node_b = 2i + 1 (§3.1, the base is node 1), the sweep line it lies on, length, spacing "
-                    "and photo count."))
+                 tr("Where to save the rows: one line per row, in the layer's CRS, with its number, its two "
+                    "ends (node_a, node_b), the sweep line it lies on, its length in metres, the row spacing "
+                    "and the photo count. Load it over imagery to check the coverage before you fly."))
         for name, label in (("ROW_COUNT", tr("Number of rows")), ("ROW_SPACING", tr("Row spacing (m)")),
                             ("FOOTPRINT_WIDTH", tr("Footprint width across track (m)")),
                             ("SWEEP_ANGLE", tr("Row direction (degrees clockwise from north)")),

@@ -1,5 +1,7 @@
 """``uavcoverage:exportkml``: a plan's routes and waypoints as KML/KMZ for Google Earth."""
 
+from typing import ClassVar
+
 from qgis.core import (
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSource,
@@ -16,9 +18,10 @@ from ..export_io import mission_from_layers
 def add_plan_layer_parameters(alg) -> None:
     """ROUTES and WAYPOINTS: the two layers of one plan, as ``planmission`` writes them."""
     alg.add(QgsProcessingParameterFeatureSource("ROUTES", tr("UAV routes"), [SOURCE_LINE]),
-            tr("The routes layer of a plan (OUTPUT_ROUTES of 'Plan multi-UAV coverage mission')."))
+            tr("The routes layer a plan wrote (the UAV routes output of 'Plan multi-UAV coverage "
+               "mission'), with its fields as written."))
     alg.add(QgsProcessingParameterFeatureSource("WAYPOINTS", tr("Waypoints"), [SOURCE_POINT]),
-            tr("The waypoints layer of the same plan (OUTPUT_WAYPOINTS)."))
+            tr("The waypoints layer of the same plan (its Waypoints output)."))
 
 
 class ExportKmlAlgorithm(UavAlgorithm):
@@ -28,19 +31,30 @@ class ExportKmlAlgorithm(UavAlgorithm):
                       "its route at flight altitude (relative to the ground) and its numbered waypoints, in "
                       "the UAV's colour, with launch, landing, flight time and battery use; the area outline "
                       "and the base. Coordinates in WGS84 whatever the layers' CRS.")
+    method = tr_noop("KML 2.2. Each UAV's folder holds its closed tour (base, rows, base) as a LineString "
+                     "and its waypoints as points, at the altitude the waypoints carry, with altitudeMode "
+                     "relativeToGround, in the UAV's colour (the palette of the layers' styles); launch, "
+                     "landing, flight time and battery use come from the routes' fields. The area (its "
+                     "largest polygon) and the base are drawn on the ground, outside the folders. A KMZ is "
+                     "the same document zipped as doc.kml.")
+    group_id = "export"
+    keywords: ClassVar[tuple[str, ...]] = ("KML", "KMZ", "Google Earth", tr_noop("export"))
     requirements = ()
 
     def initAlgorithm(self, config=None):
         add_plan_layer_parameters(self)
         self.add(QgsProcessingParameterFeatureSource("AREA", tr("Area outline"), [SOURCE_POLYGON],
                                                      optional=True),
-                 tr("Optional polygon layer drawn as the survey area's outline."))
+                 tr("Optional polygon layer drawn as the survey area's outline, to check the coverage in "
+                    "Google Earth."))
         self.add(QgsProcessingParameterBoolean("EXTRUDE", tr("Extrude routes to the ground"), False),
-                 tr("Draw a curtain from each route down to the ground, which helps read heights in Google "
-                    "Earth."))
+                 tr("Draw a curtain from each route down to the ground, which makes flight heights easy to "
+                    "read in Google Earth. Typical: off (the default) for a clean view; on to check the "
+                    "clearance over terrain."))
         self.add(QgsProcessingParameterFileDestination("OUTPUT", tr("KML file"),
                                                        tr("KML files (*.kml);;KMZ files (*.kmz)")),
-                 tr("Where to write the file; .kmz gives a zipped KML."))
+                 tr("Where to write the file: .kml, or .kmz for a zipped KML, smaller to send to the "
+                    "field."))
 
     def execute(self, parameters, context, feedback):
         routes = self.parameterAsSource(parameters, "ROUTES", context)

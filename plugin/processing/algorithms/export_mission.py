@@ -2,6 +2,7 @@
 .waypoints)."""
 
 import os
+from typing import ClassVar
 
 from qgis.core import (
     QgsProcessingOutputNumber,
@@ -27,6 +28,18 @@ class ExportMissionAlgorithm(UavAlgorithm):
                       "waypoint at each row end, the camera triggering by distance along each row, return to "
                       "launch) and/or MAVLink .waypoints (QGC WPL 110, read by Mission Planner and "
                       "QGroundControl). Files are named <layer>_uav<k>.plan / .waypoints.")
+    method = tr_noop("Each UAV's mission is, in order: MAV_CMD_NAV_TAKEOFF (22) from the base to the flight "
+                     "altitude; for each row in flight order, MAV_CMD_NAV_WAYPOINT (16) at its start, "
+                     "MAV_CMD_DO_SET_CAM_TRIGG_DIST (206) with the plan's photo spacing, a waypoint at its "
+                     "end and 206 with 0 (camera off); MAV_CMD_NAV_RETURN_TO_LAUNCH (20). Altitudes are "
+                     "relative to the launch point (MAV_FRAME_GLOBAL_RELATIVE_ALT). Rows are single "
+                     "waypoints, never a survey item, so the ground station does not lay out a grid of its "
+                     "own. The .plan is for a fixed-wing ArduPilot vehicle (the paper's platform) cruising "
+                     "at the plan's speed. Without a photo spacing (no sensor height at planning) the "
+                     "camera items are left out.")
+    group_id = "export"
+    keywords: ClassVar[tuple[str, ...]] = ("QGroundControl", "MAVLink", "ArduPilot", "Mission Planner",
+                                           tr_noop("waypoints"), tr_noop("autopilot"), tr_noop("export"))
     requirements = ()
 
     def initAlgorithm(self, config=None):
@@ -34,10 +47,11 @@ class ExportMissionAlgorithm(UavAlgorithm):
         self.add(NamedEnumParameter("FORMAT", tr("File format"), [
             tr("QGroundControl plan (.plan)"), tr("MAVLink waypoints (.waypoints)"),
             tr("Both")], tuple(FORMATS), defaultValue=2),
-            tr("Which files to write for each UAV."))
+            tr("Which files to write for each UAV: a QGroundControl .plan, a MAVLink .waypoints file "
+               "(QGC WPL 110, read by Mission Planner and QGroundControl), or both (the default)."))
         self.add(QgsProcessingParameterFolderDestination("OUTPUT_FOLDER", tr("Output folder")),
-                 tr("Folder for the files (created when missing); existing files of the same name are "
-                    "replaced."))
+                 tr("Folder for the mission files, one per UAV and format, named after the routes layer "
+                    "(created when missing); files of the same name there are replaced."))
         self.addOutput(QgsProcessingOutputNumber("FILE_COUNT", tr("Files written")))
 
     def execute(self, parameters, context, feedback):

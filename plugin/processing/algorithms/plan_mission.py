@@ -45,11 +45,33 @@ class PlanMissionAlgorithm(UavAlgorithm):
     algorithm_id = "planmission"
     title = tr_noop("Plan multi-UAV coverage mission")
     summary = tr_noop(
-        "Plans a minimum-time coverage mission for a team of camera UAVs (Avellar et al. 2015): sweep rows "
-        "from the camera, altitude and overlap (eqs. 1–4), then the routing MILP of eqs. 5–16 decides how "
-        "many UAVs to launch and which rows each flies, in which order and direction, given the operators' "
-        "cumulative setup time t_s·ceil(k/O) and each UAV's battery. Outputs routes at flight altitude, "
-        "waypoints with times from mission start, and the rows with the UAV that flies them.")
+        "Plans a minimum-time coverage mission for a team of camera UAVs: lays out the rows the camera "
+        "needs, then decides how many UAVs to launch and which rows each flies, in which order and "
+        "direction, so that the last UAV lands as early as possible, counting that each operator prepares "
+        "one UAV at a time and that no flight outlasts its battery. Writes the routes at flight altitude, "
+        "the waypoints with their times from mission start, the rows with the UAV that flies them and, "
+        "optionally, the launch schedule and a KML for Google Earth; 'Export plan to autopilot mission "
+        "files' turns the routes into missions for the ground station.")
+    method = tr_noop(
+        "Avellar et al. 2015. The rows are those of 'Compute coverage rows' (eqs. 1–4); the routing MILP "
+        "of eqs. 5–16 runs on a graph whose node 1 is the base and whose row i joins nodes 2i and 2i + 1. "
+        "It minimises the mission time, the latest landing max_k T_k (eqs. 5–6), over the M UAVs "
+        "available; UAV k takes off after the cumulative setup d_k = t_s·ceil(k/O) (eq. 7), t_s the setup "
+        "time and O the operators; its flight stays within its battery L_k (eq. 8); each row is flown "
+        "whole, by one UAV (eqs. 9–12); AVOID_DIAGONALS adds constraints 13–14, and the optimiser chooses "
+        "how many UAVs fly (eqs. 15–16). Balancing Iterative is the paper's second strategy (§3.2): fix "
+        "the longest route, remove its UAV and rows, solve again for the rest; Weighted, its first, adds "
+        "ρ·m or ρ·mean(T_k) to the objective. FORMULATION Strong starts from a constructive plan improved "
+        "by local search and a lower bound from the setup and work structure, lists every set of rows a "
+        "UAV could fly in a better plan, each with its quickest (Held–Karp) tour, and picks one set per UAV "
+        "by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest "
+        "UAV's rows with its neighbours' and solves a model in which each row is one cluster with a "
+        "direction choice, or searches on. Paper solves eqs. 5–16 as published. Every plan is checked by "
+        "an independent validator before anything is written.")
+    keywords: ClassVar[tuple[str, ...]] = (tr_noop("coverage"), tr_noop("rows"), tr_noop("routing"),
+                                           tr_noop("multi-UAV"), tr_noop("fleet"), tr_noop("schedule"),
+                                           tr_noop("optimisation"), "MILP", tr_noop("search and rescue"),
+                                           tr_noop("agriculture"))
     requirements = GEOMETRY + SOLVERS
     styles: ClassVar[dict[str, str]] = {"OUTPUT_ROUTES": "routes", "OUTPUT_WAYPOINTS": "waypoints",
                                         "OUTPUT_ROWS": "planned_rows"}
@@ -57,28 +79,31 @@ class PlanMissionAlgorithm(UavAlgorithm):
     def initAlgorithm(self, config=None):
         add_row_parameters(self)
         self.add(QgsProcessingParameterPoint("BASE", tr("Launch point (base)")),
-                 tr("Where the UAVs take off and land (graph node 1). Pick it on the map or type "
-                    "'x,y [EPSG:code]'."))
+                 tr("Where the UAVs take off and land: click it on the map or type 'x,y [EPSG:code]'. Put it "
+                    "where the crew really stands: every flight starts and ends there, so the way to the "
+                    "area and back counts in the mission time and the battery."))
         add_fleet_parameters(self)
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
-                 tr("One 3-D line per launched UAV at flight altitude, base to base: launch order, name, "
-                    "setup, launch, flight and landing minutes from mission start, length, rows and battery "
-                    "use."))
+                 tr("Where to save the routes: one 3-D line per launched UAV at flight altitude, base to "
+                    "base, with its launch order, name, setup, take-off, flight and landing minutes from "
+                    "mission start, length in metres, rows and battery use."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_WAYPOINTS", tr("Waypoints"), SOURCE_POINT),
-                 tr("Every turn point in flight order: UAV, sequence, kind (base, row_start = camera on, "
-                    "row_end = camera off), row, altitude and time from mission start."))
+                 tr("Where to save the turn points, in flight order: UAV, sequence, kind (base; row_start, "
+                    "camera on; row_end, camera off), row, altitude in metres and minutes from mission "
+                    "start."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
-                 tr("The coverage rows with the UAV that flies each, its place in that UAV's route and the "
-                    "direction (forward = node_a to node_b)."))
+                 tr("Where to save the rows with the UAV that flies each, its place in that UAV's route "
+                    "and the direction flown (forward: from node_a to node_b)."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE,
                                                    optional=True),
-                 tr("A table, one row per launched UAV: launch order, the operator who prepares it, when "
-                    "setup starts, take-off, landing, flight minutes and battery use (minutes from mission "
-                    "start)."))
+                 tr("Optional table for the crew, one row per launched UAV: launch order, the operator who "
+                    "prepares it, when setup starts, take-off and landing (minutes from mission start), "
+                    "flight minutes and battery use."))
         self.add(QgsProcessingParameterFileDestination("OUTPUT_KML", tr("KML for Google Earth"),
                                                        tr("KML files (*.kml);;KMZ files (*.kmz)"),
                                                        optional=True, createByDefault=False),
-                 tr("Optional: also write the plan as KML/KMZ, as 'Export plan to KML' does."))
+                 tr("Optional: also write the plan for Google Earth, as KML, or KMZ when the name ends in "
+                    ".kmz, as 'Export plan to KML (Google Earth)' does."))
         self.addOutput(QgsProcessingOutputNumber("MISSION_TIME", tr("Mission time (min)")))
         self.addOutput(QgsProcessingOutputNumber("UAVS_USED", tr("UAVs launched")))
         self.addOutput(QgsProcessingOutputString("SOLVER_STATUS", tr("Solver status")))

@@ -55,7 +55,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     goes on past the rounds without gain that end it otherwise, to the end of the budget.
     Deterministic for a given instance and budget (seeded ruin and recreate)."""
     deadline = time.monotonic() + time_budget_s
-    rng = random.Random(0)
+    rng = random.Random(0)  # nosec B311  # seeds the heuristic's search (deterministic plans), not security
     times = _Times(instance)
     routes = _Routes(instance, times)
     slots, forced = instance.slot_count, instance.uav_count
