@@ -23,3 +23,9 @@ repos:
         language: system
         types: [python]
         files: ^(plugin/.*|__init__)\.py$
+      - id: bandit
+        name: bandit (what plugins.qgis.org scans)
+        entry: .venv/bin/bandit -q
+        language: system
+        types: [python]
+        files: ^(plugin/.*|__init__)\.py$
