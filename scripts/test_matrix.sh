@@ -42,6 +42,9 @@ carry_settings_in() {  # dir
     [ -f /etc/pip.conf ] && cp /etc/pip.conf "$1/etc/pip.conf"
     if [ -d /etc/xdg/pip ]; then mkdir -p "$1/etc/xdg"; rm -rf "$1/etc/xdg/pip"; cp -r /etc/xdg/pip "$1/etc/xdg/pip"; fi
     [ -f /etc/ssl/certs/ca-certificates.crt ] && cp /etc/ssl/certs/ca-certificates.crt "$1/etc/ssl/certs/"
+    # The registry may serve a suite whose Release file is past its Valid-Until date (sid's, seen here):
+    # apt would then refuse every update inside the chroot, which is a test bed, not a machine to keep safe.
+    echo 'Acquire::Check-Valid-Until "false";' > "$1/etc/apt/apt.conf.d/99uavcoverage-valid-until"
     for point in proc dev; do
         mount --bind "/$point" "$1/$point"
         mounted+=("$1/$point")
