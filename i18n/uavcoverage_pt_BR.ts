@@ -736,6 +736,10 @@
       <translation>SOLVER: {solver} não está disponível aqui; escolha CBC ou instale o highspy para usar o HiGHS.</translation>
     </message>
     <message>
+      <source>{label} (BASE) cannot be placed in the area's metric frame (it lands at {xy}): give a launch point near the area, in the right CRS.</source>
+      <translation>{label} (BASE) não pode ser posicionado no sistema métrico da área (ele cai em {xy}): informe um ponto de lançamento perto da área, no SRC correto.</translation>
+    </message>
+    <message>
       <source>Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above the best possible mission time.</source>
       <translation>Limite inferior comprovado de {bound:.2f} min: o plano está no máximo {gap:.2f} % acima do melhor tempo de missão possível.</translation>
     </message>
@@ -776,20 +780,28 @@
       <translation>mapeamento aéreo</translation>
     </message>
     <message>
-      <source>Canceled by user.</source>
-      <translation>Cancelado pelo usuário.</translation>
-    </message>
-    <message>
-      <source>Method</source>
-      <translation>Método</translation>
-    </message>
-    <message>
       <source>{label} ({name}) must be at least {limit:g}; it is {value:g}.</source>
       <translation>{label} ({name}) deve ser pelo menos {limit:g}; o valor é {value:g}.</translation>
     </message>
     <message>
       <source>{label} ({name}) must be at most {limit:g}; it is {value:g}.</source>
       <translation>{label} ({name}) deve ser no máximo {limit:g}; o valor é {value:g}.</translation>
+    </message>
+    <message>
+      <source>{label} ({name}) must be a number; it is "{value}". Type digits, with a point for decimals.</source>
+      <translation>{label} ({name}) deve ser um número; o valor é "{value}". Digite algarismos, com ponto para as casas decimais.</translation>
+    </message>
+    <message>
+      <source>{first_label} ({first}) and {second_label} ({second}) are both set to {path}; one would overwrite the other. Give each output its own file name.</source>
+      <translation>{first_label} ({first}) e {second_label} ({second}) apontam ambos para {path}; um sobrescreveria o outro. Dê a cada saída um nome de arquivo próprio.</translation>
+    </message>
+    <message>
+      <source>Canceled by user.</source>
+      <translation>Cancelado pelo usuário.</translation>
+    </message>
+    <message>
+      <source>Method</source>
+      <translation>Método</translation>
     </message>
     <message>
       <source>ROUTES has no route: plan a mission first.</source>
@@ -954,6 +966,18 @@
     <message>
       <source>UAV Coverage Planner {version}</source>
       <translation>UAV Coverage Planner {version}</translation>
+    </message>
+    <message>
+      <source>Click the point on the map or type it as 'x,y [EPSG:code]' with real coordinates.</source>
+      <translation>Clique no ponto no mapa ou digite-o como 'x,y [EPSG:código]' com coordenadas reais.</translation>
+    </message>
+    <message>
+      <source>{label} ({name}) has no finite coordinates ({x}, {y}). {fix}</source>
+      <translation>{label} ({name}) não tem coordenadas finitas ({x}, {y}). {fix}</translation>
+    </message>
+    <message>
+      <source>{label} ({name}) at ({x:g}, {y:g}) is outside the valid range of {crs} (latitude -90 to 90°, longitude -180 to 180°). Check the coordinates, their order (x,y: longitude first) and the CRS. {fix}</source>
+      <translation>{label} ({name}) em ({x:g}, {y:g}) está fora do intervalo válido de {crs} (latitude de -90 a 90°, longitude de -180 a 180°). Confira as coordenadas, a ordem delas (x,y: longitude primeiro) e o SRC. {fix}</translation>
     </message>
     <message>
       <source>{parameter} has no features (or none selected while 'Selected features only' is on). Give a layer with at least one polygon.</source>

@@ -14,9 +14,18 @@ paper's notation; each parameter's own help (its tooltip in the dialog, printed 
 from __future__ import annotations
 
 import os
+import re
 from typing import ClassVar
 
-from qgis.core import Qgis, QgsProcessingAlgorithm, QgsProcessingException, QgsProcessingParameterNumber
+from qgis.core import (
+    Qgis,
+    QgsProcessing,
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingOutputLayerDefinition,
+    QgsProcessingParameterNumber,
+    QgsProperty,
+)
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.errors import PlanningError, SolveCancelled
@@ -28,6 +37,10 @@ from .styling import attach_post_processors, embed_default_styles
 
 ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                          "resources", "icon.svg")
+
+TEMPORARY_OUTPUT = QgsProcessing.TEMPORARY_OUTPUT
+PROVIDER_URI = re.compile(r"^[A-Za-z][\w+.-]+:")
+"""A destination that is no file: memory:, postgres:, spatialite:, a URL (a drive letter is one letter)."""
 
 GROUPS = {"missionplanning": tr_noop("Mission planning"), "export": tr_noop("Export")}
 """Toolbox group id → its name (translated when shown). Ids are stable: models and scripts may use them."""
@@ -44,6 +57,57 @@ def user_message(error: PlanningError) -> str:
     if error.parameter and error.parameter not in message:
         return f"{error.parameter}: {message}"
     return message
+
+
+def number_refusal(param, raw) -> str | None:
+    """Why ``raw`` is no value for the number parameter ``param`` (not a number, or out of its range), or
+    None. An empty value is left to QGIS (allowed when the parameter is optional); so is a data-defined
+    value (a QgsProperty), which only the run evaluates."""
+    if raw is None or raw == "" or isinstance(raw, QgsProperty):
+        return None
+    try:
+        value = float(raw)
+    except (TypeError, ValueError):
+        return tr('{label} ({name}) must be a number; it is "{value}". Type digits, with a point for '
+                  'decimals.').format(label=param.description(), name=param.name(), value=raw)
+    if value < param.minimum():
+        return tr("{label} ({name}) must be at least {limit:g}; it is {value:g}.").format(
+            label=param.description(), name=param.name(), limit=param.minimum(), value=value)
+    if value > param.maximum():
+        return tr("{label} ({name}) must be at most {limit:g}; it is {value:g}.").format(
+            label=param.description(), name=param.name(), limit=param.maximum(), value=value)
+    return None
+
+
+def destination_file(value) -> str | None:
+    """The file a destination value writes, normalised (absolute, symlinks resolved, case as the file
+    system compares it); None for a temporary or memory output, a database or a data-defined one."""
+    if isinstance(value, QgsProcessingOutputLayerDefinition):
+        value = value.sink.staticValue()
+    if not isinstance(value, str):
+        return None
+    path = value.split("|", 1)[0].strip()
+    if path.startswith(("ogr:", "file:")):
+        path = path.split(":", 1)[1]
+    if not path or path == TEMPORARY_OUTPUT or PROVIDER_URI.match(path):
+        return None
+    return os.path.normcase(os.path.realpath(os.path.abspath(os.path.expanduser(path))))
+
+
+def shared_output_refusal(destinations, parameters) -> str | None:
+    """A message naming two destination parameters given the same file, or None."""
+    seen: dict[str, object] = {}
+    for param in destinations:
+        path = destination_file(parameters.get(param.name()))
+        if path is None:
+            continue
+        first = seen.setdefault(path, param)
+        if first is not param:
+            return tr("{first_label} ({first}) and {second_label} ({second}) are both set to {path}; one "
+                      "would overwrite the other. Give each output its own file name.").format(
+                first_label=first.description(), first=first.name(), second_label=param.description(),
+                second=param.name(), path=path)
+    return None
 
 
 class FeedbackProgress:
@@ -133,25 +197,20 @@ class UavAlgorithm(QgsProcessingAlgorithm):
         return (False, refusal) if refusal else (True, "")
 
     def checkParameterValues(self, parameters, context):
-        """Out-of-range numbers and unknown options get a message naming the parameter and what it takes."""
+        """Out-of-range numbers, text in a number, unknown options and two outputs on one file get a
+        message naming the parameter and what it takes."""
         for param in self.parameterDefinitions():
             if isinstance(param, NamedEnumParameter) and param.name() in parameters:
                 refusal = param.refusal(parameters[param.name()])
                 if refusal:
                     return False, refusal
-            if (not isinstance(param, QgsProcessingParameterNumber)
-                    or parameters.get(param.name()) in (None, "")):
-                continue
-            try:
-                value = float(parameters[param.name()])
-            except (TypeError, ValueError):
-                continue
-            if value < param.minimum():
-                return False, tr("{label} ({name}) must be at least {limit:g}; it is {value:g}.").format(
-                    label=param.description(), name=param.name(), limit=param.minimum(), value=value)
-            if value > param.maximum():
-                return False, tr("{label} ({name}) must be at most {limit:g}; it is {value:g}.").format(
-                    label=param.description(), name=param.name(), limit=param.maximum(), value=value)
+            if isinstance(param, QgsProcessingParameterNumber):
+                refusal = number_refusal(param, parameters.get(param.name()))
+                if refusal:
+                    return False, refusal
+        refusal = shared_output_refusal(self.destinationParameterDefinitions(), parameters)
+        if refusal:
+            return False, refusal
         return super().checkParameterValues(parameters, context)
 
     def add(self, param, help_text: str, advanced: bool = False):

@@ -1,7 +1,19 @@
 """Crossing between QGIS and the core: features → shapely geometries, shapely → QgsGeometry, CRS text."""
 from __future__ import annotations
 
-from qgis.core import QgsFeatureRequest, QgsGeometry, QgsLineString, QgsPoint
+import math
+
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsCoordinateTransform,
+    QgsCsException,
+    QgsFeatureRequest,
+    QgsGeometry,
+    QgsLineString,
+    QgsPoint,
+    QgsPointXY,
+    QgsProject,
+)
 
 from ..core.errors import PlanningError
 from ..core.i18n import tr
@@ -53,3 +65,30 @@ def to_qgis_line(frame, local_points, z: float | None = None) -> QgsGeometry:
 def to_qgis_point(frame, local_xy, z: float | None = None) -> QgsGeometry:
     x, y = frame.point_to_source(local_xy)
     return QgsGeometry(QgsPoint(x, y) if z is None else QgsPoint(x, y, z))
+
+
+def point_refusal(point, crs, parameter: str, label: str) -> str | None:
+    """Why ``point`` (a QgsPointXY in ``crs``, which may be invalid: then only finiteness is checked) is
+    no place on Earth, in words naming ``parameter``; None when it is one."""
+    x, y = point.x(), point.y()
+    fix = tr("Click the point on the map or type it as 'x,y [EPSG:code]' with real coordinates.")
+    if not (math.isfinite(x) and math.isfinite(y)):
+        return tr("{label} ({name}) has no finite coordinates ({x}, {y}). {fix}").format(
+            label=label, name=parameter, x=x, y=y, fix=fix)
+    if crs is None or not crs.isValid():
+        return None
+    if crs.isGeographic():
+        lon, lat = x, y
+    else:
+        try:
+            wgs84 = QgsCoordinateTransform(crs, QgsCoordinateReferenceSystem("EPSG:4326"),
+                                           QgsProject.instance()).transform(QgsPointXY(x, y))
+            lon, lat = wgs84.x(), wgs84.y()
+        except QgsCsException:
+            lon = lat = math.nan
+    if not (math.isfinite(lon) and math.isfinite(lat) and abs(lat) <= 90.0 and abs(lon) <= 180.0):
+        return tr("{label} ({name}) at ({x:g}, {y:g}) is outside the valid range of {crs} (latitude "
+                  "-90 to 90°, longitude -180 to 180°). Check the coordinates, their order (x,y: "
+                  "longitude first) and the CRS. {fix}").format(
+            label=label, name=parameter, x=x, y=y, crs=crs.authid() or crs.description(), fix=fix)
+    return None

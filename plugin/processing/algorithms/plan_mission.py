@@ -6,6 +6,7 @@ written until the plan exists and has passed the independent check, so a failure
 half-written output.
 """
 
+import math
 from typing import ClassVar
 
 from qgis.core import (
@@ -37,7 +38,7 @@ from ..compat import (
 from ..fields import PLANNED_ROW_FIELDS, ROUTE_FIELDS, SCHEDULE_FIELDS, WAYPOINT_FIELDS, make_fields
 from ..fleet_parameters import add_fleet_parameters, read_fleet
 from ..named_enum import enum_name
-from ..qgis_io import to_qgis_line, to_qgis_point
+from ..qgis_io import point_refusal, to_qgis_line, to_qgis_point
 from ..row_parameters import add_row_parameters, compute_rows, row_attributes
 
 
@@ -111,6 +112,25 @@ class PlanMissionAlgorithm(UavAlgorithm):
         self.addOutput(QgsProcessingOutputNumber("LOWER_BOUND",
                                                  tr("Proven lower bound on the mission time (min)")))
 
+    def checkParameterValues(self, parameters, context):
+        """Besides the shared checks: BASE must be a place on Earth, before anything is written."""
+        ok, message = super().checkParameterValues(parameters, context)
+        if not ok:
+            return ok, message
+        refusal = self.base_refusal(parameters, context)
+        return (False, refusal) if refusal else (True, message)
+
+    def base_refusal(self, parameters, context) -> "str | None":
+        """BASE with finite coordinates inside the valid range of its CRS (INPUT's when it names none)."""
+        if parameters.get("BASE") in (None, ""):
+            return None
+        crs = self.parameterAsPointCrs(parameters, "BASE", context)
+        if not crs.isValid():
+            source = self.parameterAsSource(parameters, "INPUT", context)
+            crs = source.sourceCrs() if source is not None else crs
+        point = self.parameterAsPoint(parameters, "BASE", context, crs)
+        return point_refusal(point, crs, "BASE", self.parameterDefinition("BASE").description())
+
     def solve_options(self, parameters, context):
         solver = enum_name(self, parameters, "SOLVER")
         if solver not in engine.backends.available_solvers():
@@ -131,18 +151,25 @@ class PlanMissionAlgorithm(UavAlgorithm):
         frame, rows = area_rows.frame, area_rows.decomposition.rows
         base_point = self.parameterAsPoint(parameters, "BASE", context, area_rows.source_crs)
         base = frame.point_to_local((base_point.x(), base_point.y()))
+        if not all(math.isfinite(value) for value in base):
+            raise QgsProcessingException(
+                tr("{label} (BASE) cannot be placed in the area's metric frame (it lands at {xy}): give a "
+                   "launch point near the area, in the right CRS.").format(
+                    label=self.parameterDefinition("BASE").description(), xy=base))
         fleet = read_fleet(self, parameters, context)
         options = self.solve_options(parameters, context)
         feedback.pushInfo(tr("{rows} rows; solving the routing problem for up to {uavs} UAVs…").format(
             rows=len(rows), uavs=fleet.size))
         plan = engine.planner.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0))
-        outputs = self.write_outputs(parameters, context, area_rows, settings.altitude_m, plan)
-        outputs.update(self.write_schedule(parameters, context, plan))
+        # The KML first: write_kml leaves no file when it fails, so a failure there leaves nothing written.
         kml_path = self.parameterAsFileOutput(parameters, "OUTPUT_KML", context)
         if kml_path:
             write_kml(engine.export_plan.mission_from_plan(
                 plan, frame.point_to_wgs84, settings.altitude_m, area_rows.source_name,
                 area_rows.area_local, area_rows.photo_spacing), kml_path)
+        outputs = self.write_outputs(parameters, context, area_rows, settings.altitude_m, plan)
+        outputs.update(self.write_schedule(parameters, context, plan))
+        if kml_path:
             outputs["OUTPUT_KML"] = kml_path
         self.report_plan(feedback, plan)
         outputs.update({
