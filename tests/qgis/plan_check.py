@@ -16,6 +16,22 @@ PAPER_CAMERA = {"SENSOR_WIDTH": 6.17, "FOCAL_LENGTH": 5.0, "ALTITUDE": 120, "SID
 KML = "{http://www.opengis.net/kml/2.2}"
 
 
+def memory_polygon(wkt: str, crs: str = "EPSG:32723"):
+    """A memory layer holding one polygon (WKT, in ``crs``): an area a test can shape at will."""
+    from qgis.core import QgsFeature, QgsGeometry, QgsVectorLayer
+
+    layer = QgsVectorLayer(f"Polygon?crs={crs}", "area", "memory")
+    feature = QgsFeature()
+    feature.setGeometry(QgsGeometry.fromWkt(wkt))
+    layer.dataProvider().addFeatures([feature])
+    return layer
+
+
+def small_square(size: float = 300.0):
+    """A ``size`` m square field in UTM 23S."""
+    return memory_polygon(f"POLYGON((0 0, {size} 0, {size} {size}, 0 {size}, 0 0))")
+
+
 def ellipsoidal_length(layer, polyline) -> float:
     measure = QgsDistanceArea()
     measure.setSourceCrs(layer.crs(), QgsCoordinateTransformContext())

@@ -4,24 +4,15 @@ import math
 
 import processing
 import pytest
-from plan_check import PAPER_CAMERA
+from plan_check import PAPER_CAMERA, memory_polygon
 from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsCoordinateTransform,
-    QgsFeature,
     QgsGeometry,
     QgsProcessingException,
     QgsProject,
     QgsVectorLayer,
 )
-
-
-def memory_polygon(wkt: str, crs: str = "EPSG:32723") -> QgsVectorLayer:
-    layer = QgsVectorLayer(f"Polygon?crs={crs}", "area", "memory")
-    feature = QgsFeature()
-    feature.setGeometry(QgsGeometry.fromWkt(wkt))
-    layer.dataProvider().addFeatures([feature])
-    return layer
 
 
 def test_sample_field_gives_nine_rows_along_its_long_side(provider, sample_field, tmp_path):

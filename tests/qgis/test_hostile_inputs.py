@@ -3,18 +3,10 @@ written, never a traceback."""
 
 import processing
 import pytest
-from plan_check import KML, PAPER_CAMERA
-from qgis.core import QgsFeature, QgsGeometry, QgsProcessingException, QgsVectorLayer
+from plan_check import KML, PAPER_CAMERA, small_square
+from qgis.core import QgsProcessingException
 
 FLEET = {"MAX_UAVS": 2, "OPERATORS": 1, "SETUP_TIME": 4, "MAX_FLIGHT_TIME": 20, "SPEED": 15, "TIME_LIMIT": 2}
-
-
-def small_square(size=300.0):
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32723", "square", "memory")
-    feature = QgsFeature()
-    feature.setGeometry(QgsGeometry.fromWkt(f"POLYGON((0 0, {size} 0, {size} {size}, 0 {size}, 0 0))"))
-    layer.dataProvider().addFeatures([feature])
-    return layer
 
 
 def outputs(tmp_path):

@@ -2,20 +2,14 @@
 
 import processing
 import pytest
-from plan_check import PAPER_CAMERA
-from qgis.core import QgsProcessingException, QgsVectorLayer
+from plan_check import PAPER_CAMERA, memory_polygon
+from qgis.core import QgsProcessingException
 
 U_SHAPE = "POLYGON((0 0, 900 0, 900 900, 600 900, 600 300, 300 300, 300 900, 0 900, 0 0))"
 
 
-def u_shaped_field() -> QgsVectorLayer:
-    from qgis.core import QgsFeature, QgsGeometry
-
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32723", "area", "memory")
-    feature = QgsFeature()
-    feature.setGeometry(QgsGeometry.fromWkt(U_SHAPE))
-    layer.dataProvider().addFeatures([feature])
-    return layer
+def u_shaped_field():
+    return memory_polygon(U_SHAPE)
 
 
 def rows(area_mode, tmp_path, tag) -> dict:

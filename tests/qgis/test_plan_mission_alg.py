@@ -6,11 +6,10 @@ import xml.etree.ElementTree as ET
 
 import processing
 import pytest
-from plan_check import KML, PAPER_CAMERA, check_plan_layers
+from plan_check import KML, PAPER_CAMERA, check_plan_layers, small_square
 from qgis.core import (
     QgsCategorizedSymbolRenderer,
     QgsFeature,
-    QgsGeometry,
     QgsProcessingException,
     QgsProcessingFeedback,
     QgsProject,
@@ -107,14 +106,6 @@ def test_toolbox_loading_styles_the_layers(plugin, sample_field, sample_base_lay
     styled = [layer for layer in loaded.values() if layer.geometryType() in (0, 1)]
     assert len(styled) == 3
     assert all(layer.renderer().type() in ("categorizedSymbol", "RuleRenderer") for layer in styled)
-
-
-def small_square(size=300.0):
-    layer = QgsVectorLayer("Polygon?crs=EPSG:32723", "square", "memory")
-    feature = QgsFeature()
-    feature.setGeometry(QgsGeometry.fromWkt(f"POLYGON((0 0, {size} 0, {size} {size}, 0 {size}, 0 0))"))
-    layer.dataProvider().addFeatures([feature])
-    return layer
 
 
 @pytest.mark.parametrize("change, words", [
