@@ -804,8 +804,40 @@
       <translation>Método</translation>
     </message>
     <message>
+      <source>a whole number</source>
+      <translation>um número inteiro</translation>
+    </message>
+    <message>
+      <source>a finite number</source>
+      <translation>um número finito</translation>
+    </message>
+    <message>
+      <source>a line layer (the UAV routes output of 'Plan multi-UAV coverage mission')</source>
+      <translation>uma camada de linhas (a saída Rotas dos VANTs de 'Planejar missão de cobertura multi-VANT')</translation>
+    </message>
+    <message>
+      <source>a point layer (the Waypoints output of 'Plan multi-UAV coverage mission')</source>
+      <translation>uma camada de pontos (a saída Pontos de passagem (waypoints) de 'Planejar missão de cobertura multi-VANT')</translation>
+    </message>
+    <message>
+      <source>a polygon layer (the area that was planned), or nothing</source>
+      <translation>uma camada de polígonos (a área que foi planejada), ou nada</translation>
+    </message>
+    <message>
+      <source>text</source>
+      <translation>texto</translation>
+    </message>
+    <message>
       <source>ROUTES has no route: plan a mission first.</source>
       <translation>ROUTES não tem nenhuma rota: planeje uma missão primeiro.</translation>
+    </message>
+    <message>
+      <source>{parameter} is a {kind} layer ({layer}): give {expected}.</source>
+      <translation>{parameter} é uma camada do tipo {kind} ({layer}): informe {expected}.</translation>
+    </message>
+    <message>
+      <source>{parameter} feature {fid}: field '{field}' is {value}, not {what}. Give the layer 'Plan multi-UAV coverage mission' wrote, with its fields as written.</source>
+      <translation>{parameter}, feição {fid}: o campo '{field}' é {value}, não {what}. Informe a camada gravada por 'Planejar missão de cobertura multi-VANT', com os campos como foram gravados.</translation>
     </message>
     <message>
       <source>{parameter}: the layer could not be opened.</source>
@@ -816,8 +848,16 @@
       <translation>Falta(m) em {parameter} o(s) campo(s) {fields}: informe a camada gravada por 'Planejar missão de cobertura multi-VANT'.</translation>
     </message>
     <message>
+      <source>WAYPOINTS feature {fid} has no geometry: give the waypoints layer 'Plan multi-UAV coverage mission' wrote, one point per waypoint.</source>
+      <translation>A feição {fid} de WAYPOINTS não tem geometria: informe a camada de waypoints gravada por 'Planejar missão de cobertura multi-VANT', com um ponto por waypoint.</translation>
+    </message>
+    <message>
       <source>WAYPOINTS has no waypoint of UAV {k}: give the waypoints of the same plan as ROUTES.</source>
       <translation>WAYPOINTS não tem nenhum ponto de passagem do VANT {k}: informe os pontos de passagem do mesmo plano de ROUTES.</translation>
+    </message>
+    <message>
+      <source>WAYPOINTS feature {fid} holds {count} points: each waypoint is one point. Give the waypoints layer 'Plan multi-UAV coverage mission' wrote.</source>
+      <translation>A feição {fid} de WAYPOINTS contém {count} pontos: cada waypoint é um único ponto. Informe a camada de waypoints gravada por 'Planejar missão de cobertura multi-VANT'.</translation>
     </message>
     <message>
       <source>How many UAVs you have ready for this mission. The plan decides how many of them to launch: with few operators, launching more can make the mission longer, because each extra UAV waits for its setup. Typical: 2–4 (the default is 4).</source>

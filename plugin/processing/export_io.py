@@ -1,15 +1,32 @@
-"""Read the route and waypoint layers of a plan (as ``planmission`` writes them) into export records."""
+"""Read the route and waypoint layers of a plan (as ``planmission`` writes them) into export records.
+
+Every value is checked as it is read: a layer that is not what ``planmission`` wrote (a field of the
+wrong type, a NULL where a number belongs, a waypoint without a point, an area that is no polygon) is
+refused in words naming the parameter, the field and the feature, before any file is written.
+"""
 from __future__ import annotations
 
 import math
+import re
 
-from qgis.core import QgsCoordinateReferenceSystem, QgsCoordinateTransform, QgsGeometry
+from qgis.core import (
+    QgsCoordinateReferenceSystem,
+    QgsCoordinateTransform,
+    QgsGeometry,
+    QgsWkbTypes,
+)
+from qgis.PyQt.QtCore import QVariant
 
 from ..core.errors import PlanningError
 from ..core.export import ExportMission, ExportRoute, ExportWaypoint
 from ..core.export.palette import uav_color
 from ..core.i18n import tr
 from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
+
+INTEGER_TEXT = re.compile(r"^\s*[+-]?\d{1,18}\s*$")
+"""Text a field of integers may hold instead of a number ("2"): converted; anything else is refused."""
+GEOMETRY_KINDS = {"ROUTES": QgsWkbTypes.LineGeometry, "WAYPOINTS": QgsWkbTypes.PointGeometry,
+                  "AREA": QgsWkbTypes.PolygonGeometry}
 
 
 def _require_fields(source, spec, parameter: str) -> None:
@@ -25,28 +42,106 @@ def _require_fields(source, spec, parameter: str) -> None:
                             parameter)
 
 
+def _require_geometry_kind(source, parameter: str) -> None:
+    """The layer holds the kind of geometry ``parameter`` takes (lines, points or polygons)."""
+    kind = QgsWkbTypes.geometryType(source.wkbType())
+    if kind == GEOMETRY_KINDS[parameter]:
+        return
+    expected = {"ROUTES": tr("a line layer (the UAV routes output of 'Plan multi-UAV coverage mission')"),
+                "WAYPOINTS": tr("a point layer (the Waypoints output of 'Plan multi-UAV coverage mission')"),
+                "AREA": tr("a polygon layer (the area that was planned), or nothing")}[parameter]
+    raise PlanningError(tr("{parameter} is a {kind} layer ({layer}): give {expected}.").format(
+        parameter=parameter, kind=QgsWkbTypes.geometryDisplayString(kind), layer=source.sourceName(),
+        expected=expected), parameter)
+
+
+def _is_null(value) -> bool:
+    """NULL as the providers give it: None, an invalid/null QVariant, '' or NaN."""
+    return (value is None or value == "" or (isinstance(value, QVariant) and value.isNull())
+            or (isinstance(value, float) and math.isnan(value)))
+
+
+def _value_refusal(feature, field: str, parameter: str, what: str) -> PlanningError:
+    value = feature[field]
+    shown = "NULL" if _is_null(value) else f'"{value}"'
+    return PlanningError(tr("{parameter} feature {fid}: field '{field}' is {value}, not {what}. "
+                            "Give the layer 'Plan multi-UAV coverage mission' wrote, with its fields as "
+                            "written.").format(parameter=parameter, fid=feature.id(), field=field,
+                                               value=shown, what=what), parameter)
+
+
+def _integer(feature, field: str, parameter: str) -> int:
+    """An integer attribute: an integer, a whole float, or text of digits ("2"); never NULL."""
+    value = feature[field]
+    whole = (isinstance(value, int)
+             or (isinstance(value, float) and math.isfinite(value) and value.is_integer())
+             or (isinstance(value, str) and INTEGER_TEXT.match(value) is not None))
+    if whole and not isinstance(value, bool):
+        return int(value)
+    raise _value_refusal(feature, field, parameter, tr("a whole number"))
+
+
+def _optional_integer(feature, field: str, parameter: str) -> int | None:
+    return None if _is_null(feature[field]) else _integer(feature, field, parameter)
+
+
+def _number(feature, field: str, parameter: str) -> float:
+    """A finite numeric attribute (a number, or text of one); never NULL."""
+    value = feature[field]
+    if not isinstance(value, bool) and isinstance(value, (int, float, str)) and not _is_null(value):
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if math.isfinite(number):
+            return number
+    raise _value_refusal(feature, field, parameter, tr("a finite number"))
+
+
+def _optional_number(feature, field: str, parameter: str) -> float | None:
+    return None if _is_null(feature[field]) else _number(feature, field, parameter)
+
+
+def _text(feature, field: str, parameter: str) -> str:
+    value = feature[field]
+    if _is_null(value):
+        raise _value_refusal(feature, field, parameter, tr("text"))
+    return str(value)
+
+
+def _waypoint_point(feature):
+    """The waypoint's point (a MultiPoint of exactly one point is taken as that point)."""
+    geometry = feature.geometry()
+    if geometry is None or geometry.isNull() or geometry.isEmpty():
+        raise PlanningError(tr("WAYPOINTS feature {fid} has no geometry: give the waypoints layer "
+                               "'Plan multi-UAV coverage mission' wrote, one point per waypoint.").format(
+            fid=feature.id()), "WAYPOINTS")
+    if geometry.isMultipart():
+        parts = geometry.asMultiPoint()
+        if len(parts) != 1:
+            raise PlanningError(tr("WAYPOINTS feature {fid} holds {count} points: each waypoint is one "
+                                   "point. Give the waypoints layer 'Plan multi-UAV coverage mission' "
+                                   "wrote.").format(fid=feature.id(), count=len(parts)), "WAYPOINTS")
+        return parts[0]
+    return geometry.asPoint()
+
+
 def _to_wgs84(source, context) -> QgsCoordinateTransform:
     # A CRS made per call: a module-level QGIS object would outlive QgsApplication and crash at exit.
     return QgsCoordinateTransform(source.sourceCrs(), QgsCoordinateReferenceSystem("EPSG:4326"),
                                   context.transformContext())
 
 
-def _optional_int(value) -> int | None:
-    """An integer attribute that may be NULL (None, '' or NaN, depending on the provider)."""
-    if value in (None, "") or (isinstance(value, float) and math.isnan(value)):
-        return None
-    return int(value)
-
-
 def _waypoints_by_uav(source, context) -> dict[int, list[ExportWaypoint]]:
     transform = _to_wgs84(source, context)
     by_uav: dict[int, list[ExportWaypoint]] = {}
     for feature in source.getFeatures():
-        point = transform.transform(feature.geometry().asPoint())
-        row_id = feature["row_id"]
-        by_uav.setdefault(int(feature["uav"]), []).append(ExportWaypoint(
-            int(feature["seq"]), point.x(), point.y(), float(feature["alt_m"]), str(feature["kind"]),
-            _optional_int(row_id), float(feature["eta_min"])))
+        point = transform.transform(_waypoint_point(feature))
+        uav = _integer(feature, "uav", "WAYPOINTS")
+        by_uav.setdefault(uav, []).append(ExportWaypoint(
+            _integer(feature, "seq", "WAYPOINTS"), point.x(), point.y(),
+            _number(feature, "alt_m", "WAYPOINTS"), _text(feature, "kind", "WAYPOINTS"),
+            _optional_integer(feature, "row_id", "WAYPOINTS"), _number(feature, "eta_min", "WAYPOINTS")))
     return {uav: sorted(points, key=lambda wp: wp.seq) for uav, points in by_uav.items()}
 
 
@@ -54,11 +149,12 @@ def area_rings(source, context) -> tuple:
     """Outer ring and holes of the largest polygon of ``source``, in lon/lat."""
     if source is None:
         return ()
+    _require_geometry_kind(source, "AREA")
     transform = _to_wgs84(source, context)
     largest, largest_area = None, -1.0
     for feature in source.getFeatures():
         geometry = QgsGeometry(feature.geometry())
-        if geometry.isNull():
+        if geometry.isNull() or geometry.isEmpty():
             continue
         geometry.transform(transform)
         for part in geometry.asGeometryCollection() if geometry.isMultipart() else [geometry]:
@@ -69,30 +165,38 @@ def area_rings(source, context) -> tuple:
     return tuple(tuple((p.x(), p.y()) for p in ring) for ring in largest.asPolygon())
 
 
+def _route_record(feature, points) -> ExportRoute:
+    uav = _integer(feature, "uav", "ROUTES")
+    if uav not in points:
+        raise PlanningError(tr("WAYPOINTS has no waypoint of UAV {k}: give the waypoints of the same "
+                               "plan as ROUTES.").format(k=uav), "WAYPOINTS")
+    return ExportRoute(uav, _text(feature, "name", "ROUTES"), uav_color(uav), tuple(points[uav]),
+                       _number(feature, "launch_min", "ROUTES"), _number(feature, "land_min", "ROUTES"),
+                       _number(feature, "flight_min", "ROUTES"), _number(feature, "battery_pct", "ROUTES"),
+                       _number(feature, "length_m", "ROUTES"))
+
+
 def mission_from_layers(routes, waypoints, context, title: str, area=None) -> ExportMission:
     _require_fields(routes, ROUTE_FIELDS, "ROUTES")
     _require_fields(waypoints, WAYPOINT_FIELDS, "WAYPOINTS")
+    _require_geometry_kind(routes, "ROUTES")
+    _require_geometry_kind(waypoints, "WAYPOINTS")
+    rings = area_rings(area, context)
     points = _waypoints_by_uav(waypoints, context)
     records, triggers, speeds = [], set(), set()
     has_trigger = "trigger_m" in routes.fields().names()
-    for feature in sorted(routes.getFeatures(), key=lambda f: int(f["uav"])):
-        uav = int(feature["uav"])
-        if uav not in points:
-            raise PlanningError(tr("WAYPOINTS has no waypoint of UAV {k}: give the waypoints of the same "
-                                   "plan as ROUTES.").format(k=uav), "WAYPOINTS")
-        records.append(ExportRoute(uav, str(feature["name"]), uav_color(uav), tuple(points[uav]),
-                                   float(feature["launch_min"]), float(feature["land_min"]),
-                                   float(feature["flight_min"]), float(feature["battery_pct"]),
-                                   float(feature["length_m"])))
-        if (has_trigger and feature["trigger_m"] not in (None, "")
-                and feature["trigger_m"] == feature["trigger_m"]):
-            triggers.add(float(feature["trigger_m"]))
-        if float(feature["flight_min"]) > 0:
-            speeds.add(round(float(feature["length_m"]) / (60.0 * float(feature["flight_min"])), 6))
+    for feature in routes.getFeatures():
+        record = _route_record(feature, points)
+        records.append(record)
+        trigger = _optional_number(feature, "trigger_m", "ROUTES") if has_trigger else None
+        if trigger is not None:
+            triggers.add(trigger)
+        if record.flight_min > 0:
+            speeds.add(round(record.length_m / (60.0 * record.flight_min), 6))
     if not records:
         raise PlanningError(tr("ROUTES has no route: plan a mission first."), "ROUTES")
+    records.sort(key=lambda record: record.uav)
     first = records[0].waypoints[0]
-    return ExportMission(title=title, base=(first.lon, first.lat), routes=tuple(records),
-                         area_rings=area_rings(area, context),
+    return ExportMission(title=title, base=(first.lon, first.lat), routes=tuple(records), area_rings=rings,
                          trigger_distance_m=triggers.pop() if len(triggers) == 1 else None,
                          cruise_speed_ms=speeds.pop() if len(speeds) == 1 else None)
