@@ -21,12 +21,12 @@ from ..core.errors import PlanningError
 from ..core.export import ExportMission, ExportRoute, ExportWaypoint
 from ..core.export.palette import uav_color
 from ..core.i18n import tr
+from .compat import GEOMETRY_LINE, GEOMETRY_POINT, GEOMETRY_POLYGON
 from .fields import ROUTE_FIELDS, WAYPOINT_FIELDS
 
 INTEGER_TEXT = re.compile(r"^\s*[+-]?\d{1,18}\s*$")
 """Text a field of integers may hold instead of a number ("2"): converted; anything else is refused."""
-GEOMETRY_KINDS = {"ROUTES": QgsWkbTypes.LineGeometry, "WAYPOINTS": QgsWkbTypes.PointGeometry,
-                  "AREA": QgsWkbTypes.PolygonGeometry}
+GEOMETRY_KINDS = {"ROUTES": GEOMETRY_LINE, "WAYPOINTS": GEOMETRY_POINT, "AREA": GEOMETRY_POLYGON}
 
 
 def _require_fields(source, spec, parameter: str) -> None:

@@ -373,8 +373,9 @@ def _first_pair_problem(call: ast.Call) -> str | None:
 def _old_spellings(member: str) -> set[str]:
     """The names a member had before its enum moved: the same, or with the prefix (suffix) QGIS dropped
     (TypeVectorLine -> VectorLine, FlagAdvanced -> Advanced, DistanceMeters -> Meters, VectorLayer ->
-    Vector). Exact, so LineStringZ is no fallback of LineString."""
-    return {member, f"{member}Layer", *(prefix + member for prefix in DROPPED_PREFIXES)}
+    Vector, QgsWkbTypes.PointGeometry -> Qgis.GeometryType.Point). Exact, so LineStringZ is no fallback of
+    LineString."""
+    return {member, f"{member}Layer", f"{member}Geometry", *(prefix + member for prefix in DROPPED_PREFIXES)}
 
 
 def _version_branch_problem(branch: ast.If) -> str | None:
@@ -582,6 +583,7 @@ FAST_INSERT = _first(lambda: QgsFeatureSink.Flag.FastInsert, lambda: QgsFeatureS
 QAction = _first(lambda: QtGui.QAction, lambda: QtWidgets.QAction)
 METERS = _first(lambda: Qgis.DistanceUnit.Meters, lambda: QgsUnitTypes.DistanceMeters)
 VECTOR = _first(lambda: Qgis.LayerType.Vector, lambda: QgsMapLayerType.VectorLayer)
+LINE = _first(lambda: Qgis.GeometryType.Line, lambda: QgsWkbTypes.LineGeometry)
 
 if Qgis.QGIS_VERSION_INT >= 33800:
     from qgis.PyQt.QtCore import QMetaType
