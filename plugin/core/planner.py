@@ -25,7 +25,7 @@ the fleet table unused while a later one flies, the later one simply launches ea
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from math import ceil, hypot
 
 import numpy as np
@@ -46,6 +46,7 @@ from .routing.budget import (
     MIN_ROUND_S,
     POLISH_SHARE,
     ROUND_WORSE,
+    TOLERANCE,
     Deadline,
 )
 from .routing.graph import (
@@ -69,6 +70,9 @@ from .units import minutes
 
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
               "weighted_count": "minmax+count", "weighted_mean": "minmax+mean"}
+FEASIBLE = "feasible"
+"""The status of a plan whose weighted objective (§3.2) is proven optimal while its mission time V is
+not proven within ``mip_gap`` of its bound: a valid plan, not one proven to fly the shortest mission."""
 
 
 @dataclass(frozen=True)
@@ -77,7 +81,16 @@ class SolveOptions:
     """Eqs. 13–14: legs between rows never cross the area."""
     balancing: str = "iterative"
     """"iterative" (§3.2, second strategy), "none" (eq. 5 alone), "weighted_count" (V + ρ·m)
-    or "weighted_mean" (V + ρ·mean(T_k)), the first strategy of §3.2."""
+    or "weighted_mean" (V + ρ·mean(T_k)), the first strategy of §3.2.
+
+    The plan's ``status`` and ``gap`` are always about the mission time V: its ``lower_bound_s`` is a
+    proven bound on V (for the weighted objectives the higher of the bound of :mod:`.routing.bounds`
+    and the solver's bound on V + ρ·m or V + ρ·mean(T_k) turned into one on V), never a bound on the
+    weighted objective. "optimal" is said only when the objective solved is proven optimal *and* V
+    is proven within ``mip_gap`` of that bound; a gap within rounding (1e-9) is then reported as 0,
+    so with the default ``mip_gap`` of 0 "optimal" always comes with a gap of 0. A weighted solve
+    proven optimal for its own objective whose V stays above its bound is "feasible" (:data:`FEASIBLE`):
+    the best V + ρ·m is not a proof of the shortest mission. "time limit" is a plan not proven."""
     solver: str = "highs"
     """"highs" or "cbc"."""
     time_limit_s: float = 60.0
@@ -89,6 +102,13 @@ class SolveOptions:
     formulation: str = "strong"
     """"strong" (heuristic start, bounds, the model of :mod:`.strong_model`) or "paper"
     (eqs. 5–16 as the paper writes them)."""
+    seed: int = 0
+    """Seed of the heuristic (:func:`.routing.heuristic.heuristic_tours`) of the "strong" formulation,
+    passed on through :class:`.routing.pipeline.PipelineSettings`: the same input, options and seed give
+    the same plan whenever no stage of the solve is cut short by the clock (a plan proven optimal
+    early, say); another seed may give another plan, as valid. 0, the default, keeps the plans of
+    the releases before it was an option. No Processing parameter offers it: scripts reach it
+    through the core (``plan_mission(..., SolveOptions(seed=...))``)."""
 
 
 _NO_PROGRESS = NullProgress()
@@ -129,10 +149,21 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
         problem.raise_if_unsolved(first)
         tours, status = problem.launched(first), first.status
     progress.report(0.95, tr("Building the plan"))
-    plan = _build_plan(rows, base, fleet, times, tours, status, first.lower_bound_s)
+    plan = _honest(_build_plan(rows, base, fleet, times, tours, status, first.lower_bound_s), options.mip_gap)
     _self_check(plan, sorted(tours), rows, fleet, times)
     progress.report(1.0, "")
     return plan
+
+
+def _honest(plan: MissionPlan, mip_gap: float) -> MissionPlan:
+    """``plan`` with a status that never overstates (:attr:`SolveOptions.balancing`): "optimal" kept
+    only when its gap on V is within ``mip_gap`` (a gap within rounding then reads 0), else
+    :data:`FEASIBLE` (a weighted objective proven optimal, V not)."""
+    if plan.status != OPTIMAL or plan.gap is None:
+        return plan
+    if plan.gap <= TOLERANCE:
+        return replace(plan, lower_bound_s=plan.mission_time_s)
+    return plan if plan.gap <= mip_gap else replace(plan, status=FEASIBLE)
 
 
 def _round_time(budget: Deadline, fraction: float) -> float:
@@ -239,7 +270,7 @@ class _Problem:
         hook = self._progress_hook(len(positions) / row_count(self.times.shape[1]))
         if self.options.formulation == "strong":
             settings = PipelineSettings(self.options.solver, self.options.mip_gap, self.progress.is_canceled,
-                                        objective, on_progress=hook)
+                                        objective, on_progress=hook, seed=self.options.seed)
             result = solve_by_pipeline(instance, settings, time_limit_s, initial_tours=initial)
         else:
             result = solve_paper_model(instance, self.options.solver, time_limit_s, self.options.mip_gap,

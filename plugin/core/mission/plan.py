@@ -72,7 +72,9 @@ class MissionPlan:
     routes: tuple[UavRoute, ...]
     """Launched UAVs only, in launch order."""
     status: str
-    """``"optimal"``, ``"time limit"`` (best plan found, not proven) or ``"feasible"``."""
+    """``"optimal"`` (the mission time proven: the gap is 0, or within the solve's mip_gap), ``"time limit"``
+    (best plan found, not proven) or ``"feasible"`` (a valid plan whose mission time is not proven, e.g. a
+    weighted objective of §3.2 proven optimal while its mission time stays above the bound)."""
     lower_bound_s: float | None
     """A proven lower bound on the mission time, seconds, when the solver gives one."""
 

@@ -21,6 +21,14 @@ A solve runs these stages, all of them sharing one :class:`.budget.Deadline` and
 Stages 2, 4, 5 and 6 serve the min-max objective (eq. 5) only. The pipeline never returns a plan
 slower than the best one it knew, reports every better plan and the bound to ``on_progress``, and
 says "infeasible" only when that is proven and no plan is known.
+
+Status and bound: the bound returned is always one on the mission time V (the combinatorial bound
+of :mod:`.bounds`, or the MILP's bound on the objective turned into one on V by
+:func:`.paper_model.bound_on_mission_time`, whichever is higher). "optimal" means the objective that
+was solved is proven optimal (within ``mip_gap``): for a weighted objective of §3.2 that is V + ρ·m
+or V + ρ·mean(T_k), not V, so the gap on V beside it may stay above 0 (the caller decides what to
+call such a plan: the planner does not call it optimal). A weighted solve stopped by the time limit
+stays "time limit" even when its plan meets the bound on V: the weighted objective is still unproven.
 """
 from __future__ import annotations
 
@@ -86,6 +94,9 @@ class PipelineSettings:
     """Hears (best mission time, bound) as either improves."""
     max_legs: int = MAX_LEGS
     """Largest strong model (leg binaries, :func:`.strong_model.leg_count`) handed to the MILP."""
+    seed: int = 0
+    """Seed of the heuristic (:func:`.heuristic.heuristic_tours`) in every stage that runs it; the
+    same instance, settings and seed give the same plan whenever no stage is cut short by the clock."""
 
     def __post_init__(self):
         if self.objective not in OBJECTIVES:
@@ -138,12 +149,14 @@ class _Solve:
         return hear
 
     def result(self, tours: Tours, status: str, bound: float | None) -> RoutingResult:
-        """``tours`` with their mission time, ``bound`` and ``status``; "optimal" once the gap is closed."""
+        """``tours`` with their mission time, ``bound`` (on V) and ``status``; min-max, "optimal" once the
+        gap on V is closed (a weighted objective is not proven by a closed gap on V)."""
         mission = self.instance.mission_time(tours)
         if bound is None or not isfinite(bound):
             return RoutingResult(tours, mission, None, status)
         result = RoutingResult(tours, mission, min(bound, mission), status)
-        if status == TIME_LIMIT and result.gap is not None and result.gap <= TOLERANCE:
+        closed = result.gap is not None and result.gap <= TOLERANCE
+        if self.settings.minmax and status == TIME_LIMIT and closed:
             return RoutingResult(tours, mission, result.lower_bound_s, OPTIMAL)
         return result
 
@@ -203,7 +216,7 @@ def _quick_partition(run: _Solve) -> RoutingResult | None:
         return None
     instance, settings = run.instance, run.settings
     seconds = run.deadline.share(QUICK_SHARE, QUICK_MAX_S)
-    first = heuristic_tours(instance, 0.0, settings.is_canceled)
+    first = heuristic_tours(instance, 0.0, settings.is_canceled, seed=settings.seed)
     if first is None:
         return None
     first = canonical_tours(instance, first)
@@ -225,7 +238,7 @@ def _heuristic(run: _Solve) -> RoutingResult | None:
     instance, settings = run.instance, run.settings
     budget = run.deadline.share(HEURISTIC_SHARE, HEURISTIC_MAX_S)
     run.candidates.append(heuristic_tours(instance, budget, settings.is_canceled, target_s=run.lower,
-                                          on_plan=run.news(run.candidates)))
+                                          on_plan=run.news(run.candidates), seed=settings.seed))
     start = min((tours for tours in run.candidates if tours is not None and any(tours)),
                 key=instance.mission_time, default=None)
     if start is None:
@@ -278,7 +291,8 @@ def _search(run: _Solve) -> None:
     if seconds <= 0:
         return
     searched = heuristic_tours(instance, seconds, settings.is_canceled, target_s=run.lower,
-                               on_plan=run.news([run.start]), initial_tours=run.start, persist=not milp)
+                               on_plan=run.news([run.start]), initial_tours=run.start, persist=not milp,
+                               seed=settings.seed)
     # mypy narrowing, not a check: heuristic_tours returns None only without initial_tours
     assert searched is not None  # nosec B101
     if instance.mission_time(searched) < instance.mission_time(run.start):

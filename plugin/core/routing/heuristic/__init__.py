@@ -45,7 +45,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
                     target_s: float = 0.0,
                     on_plan: Callable[[float], None] | None = None,
                     initial_tours: tuple[tuple[int, ...], ...] | None = None,
-                    persist: bool = False) -> tuple[tuple[int, ...], ...] | None:
+                    persist: bool = False, seed: int = 0) -> tuple[tuple[int, ...], ...] | None:
     """A feasible plan for ``instance`` (one tour per slot, :mod:`..graph` numbering, () when a
     UAV stays home), or None when no block split, best-fit insertion or battery repair fits
     the batteries. ``time_budget_s`` bounds the local search (the construction always runs);
@@ -53,9 +53,12 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     ``on_plan`` hears the mission time of each better plan as the search finds it. Given
     feasible ``initial_tours``, the search goes on from them instead. With ``persist`` it
     goes on past the rounds without gain that end it otherwise, to the end of the budget.
-    Deterministic for a given instance and budget (seeded ruin and recreate)."""
+    ``seed`` seeds the randomised parts (ruin and recreate, and the battery repair): the same instance,
+    budget and seed give the same plan, unless the budget itself cuts the search (it stops on the
+    clock); a different seed gives another, equally valid plan. 0, the default, gives the plans of
+    the releases before the seed was a parameter (``SolveOptions.seed`` of the planner)."""
     deadline = time.monotonic() + time_budget_s
-    rng = random.Random(0)  # nosec B311  # seeds the heuristic's search (deterministic plans), not security
+    rng = random.Random(seed)  # nosec B311  # seeds the heuristic's search (reproducible plans), not security
     times = _Times(instance)
     routes = _Routes(instance, times)
     slots, forced = instance.slot_count, instance.uav_count
