@@ -15,7 +15,7 @@ from qgis.core import (
     QgsVectorLayer,
     QgsWkbTypes,
 )
-from qgis.PyQt.QtCore import QVariant
+from uavcoverage.plugin.processing.compat import FIELD_STRING
 
 FLEET = {"MAX_UAVS": 2, "OPERATORS": 1, "SETUP_TIME": 4, "MAX_FLIGHT_TIME": 20, "SPEED": 15, "TIME_LIMIT": 2}
 
@@ -40,8 +40,8 @@ def copy(layer, geometry_type=None, text_fields=(), alter=None):
     geometry_type = geometry_type or QgsWkbTypes.displayString(layer.wkbType())
     result = QgsVectorLayer(f"{geometry_type}?crs={layer.crs().authid()}", layer.name(), "memory")
     fields = [f for f in layer.fields() if f.name() != "fid"]
-    result.dataProvider().addAttributes([QgsField(f.name(), QVariant.String) if f.name() in text_fields
-                                         else QgsField(f.name(), f.type()) for f in fields])
+    result.dataProvider().addAttributes([QgsField(f.name(), FIELD_STRING) if f.name() in text_fields
+                                         else QgsField(f) for f in fields])
     result.updateFields()
     features = []
     for index, source in enumerate(layer.getFeatures()):
