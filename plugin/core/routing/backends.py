@@ -74,6 +74,10 @@ _WATCH_INTERVAL_S = 0.1
 _OVERRUN_S = 1.0
 """Seconds past its time limit after which a HiGHS solve is interrupted from its callbacks."""
 _TERMINATE_GRACE_S = 2.0
+_CBC_OVERRUN_S = 1.0
+"""Seconds past its time limit after which a CBC run is terminated: CBC 2.10 checks ``-sec`` only
+between phases (on the 116-row, 10-UAV paper model it was still in its root LP after 150 s of a 5 s
+limit)."""
 
 _PULP_REPORTS_STATS = hasattr(pulp, "LpSolveStats")
 """PuLP 4: a solver's ``actualSolve`` returns ``buildStats(…)``; PuLP 2.8–3: it sets the problem's status."""
@@ -185,6 +189,13 @@ def _report(solver, lp, status: str, has_solution: bool, started: tuple[float, f
     return status_code
 
 
+def seconds_left(time_limit_s: float, deadline: float | None) -> float:
+    """A solver's time limit cut to what is left before ``deadline`` (``time.monotonic()``), when given."""
+    if deadline is None:
+        return time_limit_s
+    return min(time_limit_s, deadline - time.monotonic())
+
+
 def _clocks() -> tuple[float, float]:
     """Wall-clock and CPU seconds (children included) now: the start PuLP 4's ``buildStats`` wants."""
     times = os.times()
@@ -222,13 +233,15 @@ class _CancellableHighs(pulp.HiGHS):
     label = "HiGHS"
 
     def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float,
-                 on_progress: ProgressHook | None = None, presolve: bool = True):
+                 on_progress: ProgressHook | None = None, presolve: bool = True,
+                 deadline: float | None = None):
         options: dict[str, Any] = {"output_flag": False}
         if not presolve:
             options["presolve"] = "off"
         super().__init__(mip=True, msg=False, timeLimit=time_limit_s, gapRel=mip_gap, **options)
         self.is_canceled = is_canceled
         self.on_progress = on_progress
+        self.deadline = deadline
 
     def buildSolverModel(self, lp):
         super().buildSolverModel(lp)
@@ -242,8 +255,9 @@ class _CancellableHighs(pulp.HiGHS):
     def callSolver(self, lp, *args, **kwargs):  # PuLP 4 passes keywords (changes=…) that we need not
         model = lp.solverModel
         model.setOptionValue("mip_allow_restart", False)   # see the module docstring
-
-        deadline = time.monotonic() + self.timeLimit + _OVERRUN_S
+        left = max(seconds_left(self.timeLimit, self.deadline), 0.01)   # what building the model left
+        model.setOptionValue("time_limit", float(left))
+        deadline = time.monotonic() + left + _OVERRUN_S
 
         def stop_if_canceled(event):  # the deadline too: HiGHS has been seen to overrun its time limit
             if self.is_canceled() or time.monotonic() > deadline:
@@ -314,10 +328,10 @@ class _CancellableCbc(pulp.LpSolver):
     name = "uavcoverage_CBC"   # not PuLP's "COIN_CMD": PuLP 4 would read the log it does not know of
 
     def __init__(self, is_canceled: Callable[[], bool], time_limit_s: float, mip_gap: float, path: str,
-                 presolve: bool = True):
+                 presolve: bool = True, deadline: float | None = None):
         super().__init__(mip=True, msg=False, timeLimit=time_limit_s)
         self.path, self.mip_gap, self.presolve = path, mip_gap, presolve
-        self.is_canceled = is_canceled
+        self.is_canceled, self.deadline = is_canceled, deadline
         self._outcome: tuple[str, float | None] = (NO_SOLUTION, None)
 
     def available(self) -> bool:
@@ -336,12 +350,12 @@ class _CancellableCbc(pulp.LpSolver):
         self._outcome = (status, bound)
         return _report(self, lp, status, has_solution, started, bound)
 
-    def _command(self, with_start: bool) -> list[str]:
+    def _command(self, with_start: bool, time_limit_s: float) -> list[str]:
         """CBC's arguments, as PuLP's own wrapper writes them, for the files of :meth:`_run`."""
         arguments = [self.path, _MODEL]
         if with_start:
             arguments += ["-mips", _START]
-        arguments += ["-sec", str(self.timeLimit), "-timeMode", "elapsed", "-ratio", str(self.mip_gap)]
+        arguments += ["-sec", f"{time_limit_s:.3f}", "-timeMode", "elapsed", "-ratio", str(self.mip_gap)]
         if not self.presolve:
             arguments += ["-presolve", "off"]
         return [*arguments, "-solve", "-printingOptions", "all", "-solution", _SOLUTION]
@@ -352,8 +366,12 @@ class _CancellableCbc(pulp.LpSolver):
         with_start = any(v.varValue is not None for v in variables)
         if with_start:
             _write_start(os.path.join(workdir, _START), variables)
-        returncode = self._wait(self._command(with_start), workdir)
-        if returncode is None:  # cancelled: solve() raises SolveCancelled
+        left = seconds_left(self.timeLimit, self.deadline)   # writing the files took some of the limit
+        if left <= 0:
+            return NO_SOLUTION, False, None
+        stop_at = time.monotonic() + left + _CBC_OVERRUN_S
+        returncode = self._wait(self._command(with_start, left), workdir, stop_at)
+        if returncode is None:  # cancelled (solve() raises SolveCancelled) or terminated past its limit
             return NO_SOLUTION, False, None
         solution = os.path.join(workdir, _SOLUTION)
         if returncode != 0 or not os.path.isfile(solution):
@@ -366,8 +384,9 @@ class _CancellableCbc(pulp.LpSolver):
             bound = pulp.value(lp.objective)
         return status, has_solution, bound
 
-    def _wait(self, command: list[str], workdir: str) -> int | None:
-        """Run CBC in ``workdir`` to its end (its exit code) or until ``is_canceled()`` (None)."""
+    def _wait(self, command: list[str], workdir: str, stop_at: float) -> int | None:
+        """Run CBC in ``workdir`` to its end (its exit code), or until ``is_canceled()`` or past
+        ``stop_at`` (``time.monotonic()``; CBC may overrun its ``-sec``), then terminate it (None)."""
         # bandit B404/B603, on purpose: a fixed argument list, no shell (the CBC that PuLP or the PATH
         # gives, our own file names, numbers).
         with open(os.path.join(workdir, _LOG), "w") as log:
@@ -378,7 +397,7 @@ class _CancellableCbc(pulp.LpSolver):
                 try:
                     return process.wait(_WATCH_INTERVAL_S)
                 except subprocess.TimeoutExpired:
-                    if self.is_canceled():
+                    if self.is_canceled() or time.monotonic() > stop_at:
                         _terminate(process)
                         return None
         finally:
@@ -456,7 +475,8 @@ def _read_lower_bound(log_path: str) -> float | None:
 
 
 def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Callable[[], bool],
-                on_progress: ProgressHook | None = None, presolve: bool = True):
+                on_progress: ProgressHook | None = None, presolve: bool = True,
+                deadline: float | None = None):
     """A PuLP solver for ``name`` ("highs" or "cbc"), silent, stopped by ``is_canceled()``.
 
     ``presolve=False`` skips the solver's presolve (on a set-partitioning model with tens of
@@ -466,7 +486,10 @@ def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Cal
     as a separate program and says nothing until it ends).
 
     ``time_limit_s`` is the solver's wall-clock limit, ``mip_gap`` the relative gap at which
-    it may stop. Unknown or missing solvers raise :class:`PlanningError` naming SOLVER.
+    it may stop. ``deadline`` (``time.monotonic()``), when given, cuts the limit to what is left of
+    it when the solver starts (after the model was built and handed over), and CBC is terminated
+    soon after it (it can overrun ``-sec`` by minutes). Unknown or missing solvers raise
+    :class:`PlanningError` naming SOLVER.
     """
     if not isfinite(time_limit_s) or time_limit_s <= 0:
         raise PlanningError(tr("TIME_LIMIT must be more than 0 seconds."), "TIME_LIMIT")
@@ -479,7 +502,7 @@ def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Cal
                 tr("The HiGHS solver is not installed: install the Python package highspy "
                    "(pip install highspy), or choose the cbc SOLVER."), "SOLVER")
         silence_highs_banner()
-        return _CancellableHighs(is_canceled, time_limit_s, mip_gap, on_progress, presolve)
+        return _CancellableHighs(is_canceled, time_limit_s, mip_gap, on_progress, presolve, deadline)
     if key == "cbc":
         path = _cbc_path()
         if path is None:
@@ -487,7 +510,7 @@ def make_solver(name: str, time_limit_s: float, mip_gap: float, is_canceled: Cal
                 tr("The CBC solver was not found: install your distribution's CBC (Debian and Ubuntu: apt "
                    "install coinor-cbc) or PuLP's (pip install \"pulp[cbc]\" from PuLP 4 on; PuLP 3 bundles "
                    "it), or choose the highs SOLVER."), "SOLVER")
-        return _CancellableCbc(is_canceled, time_limit_s, mip_gap, path, presolve)
+        return _CancellableCbc(is_canceled, time_limit_s, mip_gap, path, presolve, deadline)
     raise PlanningError(
         tr('Unknown SOLVER "{name}": choose highs or cbc.').format(name=name), "SOLVER")
 

@@ -28,28 +28,61 @@ and of the benchmark (issue 6 compares against the paper's own model).
 """
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
 import numpy as np
 import pulp
 
+from ..errors import SolveCancelled
 from ..iterate import pairwise
 from .backends import ProgressHook, SolveOutcome, make_solver, new_variable, solve
 from .budget import BINARY_ON
 from .graph import BASE_NODE, end_node, least_total_flight, row_count, start_node
-from .instance import DEFAULT_RHO, INFEASIBLE, NO_SOLUTION, OBJECTIVES, RoutingInstance, RoutingResult
+from .instance import (
+    DEFAULT_RHO,
+    INFEASIBLE,
+    NO_SOLUTION,
+    OBJECTIVES,
+    TIME_LIMIT,
+    RoutingInstance,
+    RoutingResult,
+)
+
+_HANDOVER_SHARE = 1.5
+"""Handing the built model to the solver (CBC: writing the MPS file; HiGHS: PuLP's copy into highspy) takes
+about as long as building it (116 rows, 10 UAVs: 11 s to build, 13 s to write): a solve starts only if
+this many times the build time, plus :data:`_LEAST_SOLVE_S`, is left of the time limit."""
+_LEAST_SOLVE_S = 0.5
+
+
+class _OutOfTime(Exception):
+    """Building the model reached the deadline of the solve."""
+
+
+def _watch(deadline: float | None, is_canceled: Callable[[], bool] | None) -> Callable[[], None]:
+    """A check for the model's builder: raise SolveCancelled on cancel, _OutOfTime past ``deadline``."""
+    def check() -> None:
+        if is_canceled is not None and is_canceled():
+            raise SolveCancelled()
+        if deadline is not None and time.monotonic() > deadline:
+            raise _OutOfTime()
+    return check
 
 
 class _Model:
     """The PuLP problem of eqs. 5–16 for one instance, and its variables.
 
     The constructor adds the equations in the order of the LP file; with ``valid_inequalities``
-    also those of the module docstring.
+    also those of the module docstring. ``check()`` (:func:`_watch`), called often while building
+    (M·N² binaries take seconds from about 50 rows on), may stop the build by raising.
     """
 
-    def __init__(self, instance: RoutingInstance, objective: str, rho: float, valid_inequalities: bool):
+    def __init__(self, instance: RoutingInstance, objective: str, rho: float, valid_inequalities: bool,
+                 check: Callable[[], None] = lambda: None):
         self.instance, self.slots, self.nodes = instance, instance.slot_count, instance.node_count
         self.problem = pulp.LpProblem("coverage_routing", pulp.LpMinimize)
+        self.check = check
         self._add_variables()
         self._build_flights()
         self._add_objective(objective, rho)
@@ -60,6 +93,7 @@ class _Model:
         self._add_entries()
         self._add_flow()
         self._add_subtour_elimination()
+        check()
         for row in range(1, row_count(self.nodes) + 1):
             if instance.enforce_row_traversal:
                 self._add_row_traversal(row)
@@ -74,8 +108,11 @@ class _Model:
         """X of every arc i ≠ j and UAV, V (eq. 5), d (eq. 7), u (eq. 11, 1 … N − 1) and m (eqs. 15–16)."""
         problem, slots, nodes = self.problem, self.slots, self.nodes
         self.arcs = [(i, j) for i in range(nodes) for j in range(nodes) if i != j]
-        self.x = {(k, i, j): new_variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
-                  for k in range(slots) for i, j in self.arcs}
+        self.x = {}
+        for k in range(slots):
+            self.check()
+            self.x.update({(k, i, j): new_variable(problem, f"X_{k}_{i}_{j}", 0, 1, pulp.LpBinary)
+                           for i, j in self.arcs})
         self.longest = new_variable(problem, "V", 0, None, pulp.LpContinuous)
         self.delay = [new_variable(problem, f"d_{k}", 0, None, pulp.LpContinuous) for k in range(slots)]
         self.order = {i: new_variable(problem, f"u_{i}", 1, nodes - 1, pulp.LpInteger)
@@ -86,8 +123,11 @@ class _Model:
         """``flight[k]`` = Σ C_ij·X_ij^k, ``leaves_base[k]`` = Σ_j X_0j^k (UAV k launches) and
         ``land[k]`` = flight[k] + d_k, its T_k of eq. 6."""
         times, x, nodes = np.asarray(self.instance.times, dtype=float), self.x, self.nodes
-        self.flight = [pulp.lpSum(times[k, i, j] * x[k, i, j] for i, j in self.arcs if times[k, i, j] != 0)
-                       for k in range(self.slots)]
+        self.flight = []
+        for k in range(self.slots):
+            self.check()
+            self.flight.append(pulp.lpSum(times[k, i, j] * x[k, i, j]
+                                          for i, j in self.arcs if times[k, i, j] != 0))
         self.leaves_base = [pulp.lpSum(x[k, BASE_NODE, j] for j in range(1, nodes))
                             for k in range(self.slots)]
         self.land = [self.flight[k] + self.delay[k] for k in range(self.slots)]
@@ -123,6 +163,7 @@ class _Model:
         """Eq. 9: one UAV enters every node but the base, once."""
         x, slots, nodes = self.x, self.slots, self.nodes
         for j in range(1, nodes):
+            self.check()
             entering = pulp.lpSum(x[k, i, j] for k in range(slots) for i in range(nodes) if i != j)
             self.problem += entering == 1, f"eq9_enter_{j}"
 
@@ -130,6 +171,7 @@ class _Model:
         """Eq. 10: a UAV leaves every node it enters."""
         x, nodes = self.x, self.nodes
         for k in range(self.slots):
+            self.check()
             for p in range(nodes):
                 entering = pulp.lpSum(x[k, i, p] for i in range(nodes) if i != p)
                 leaving = pulp.lpSum(x[k, p, j] for j in range(nodes) if j != p)
@@ -139,6 +181,7 @@ class _Model:
         """Eq. 11 (MTZ): u_i − u_j + N·Σ_k X_ij^k ≤ N − 1 for all nodes i ≠ j but the base."""
         nodes, order = self.nodes, self.order
         for i in range(1, nodes):
+            self.check()
             for j in range(1, nodes):
                 if i != j:
                     self.problem += (order[i] - order[j] + nodes * self._flown(i, j) <= nodes - 1), \
@@ -347,14 +390,29 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
     The solver starts from ``initial_tours`` (one per slot, instance numbering) when given,
     else from :func:`contiguous_tours`, so a short time limit still returns a plan whenever
     that simple one fits the batteries.
+
+    ``time_limit_s`` bounds the whole call, building the model included: the solver gets what
+    building left, and when building runs out of time (or leaves too little for handing the model
+    over, see :data:`_HANDOVER_SHARE`) no solver runs and the start tours come back, status "time
+    limit" ("no solution" without them). So does a solver stopped at the deadline with nothing.
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective must be one of {OBJECTIVES}, got {objective!r}")
-    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled, on_progress)
-    model = _Model(instance, objective, rho, valid_inequalities)
+    deadline = time.monotonic() + time_limit_s
+    solver = make_solver(solver_name, time_limit_s, mip_gap, is_canceled, on_progress, deadline=deadline)
     start = initial_tours if initial_tours is not None else contiguous_tours(instance)
+    building = time.monotonic()
+    try:
+        model = _Model(instance, objective, rho, valid_inequalities, _watch(deadline, is_canceled))
+    except _OutOfTime:
+        return _start_only(instance, start)
+    now = time.monotonic()
+    if now + _HANDOVER_SHARE * (now - building) + _LEAST_SOLVE_S > deadline:
+        return _start_only(instance, start)
     tours, outcome = solve_model(model, start, solver)
     if tours is None:
+        if outcome.status == NO_SOLUTION and time.monotonic() >= deadline:
+            return _start_only(instance, start)
         status = outcome.status if outcome.status == INFEASIBLE else NO_SOLUTION
         return RoutingResult((), None, None, status)
     mission = instance.mission_time(tours)
@@ -362,3 +420,28 @@ def solve_paper_model(instance: RoutingInstance, solver_name: str, time_limit_s:
     if bound is None:
         return RoutingResult(tours, mission, None, outcome.status)
     return RoutingResult(tours, mission, min(bound, mission), outcome.status)
+
+
+def _start_only(instance: RoutingInstance, start: tuple[tuple[int, ...], ...] | None) -> RoutingResult:
+    """The result of a solve that ran out of time with nothing better than its start tours: those,
+    status "time limit", when they are a plan (every node once, within the batteries), else none."""
+    if start is None or not _is_plan(instance, start):
+        return RoutingResult((), None, None, NO_SOLUTION)
+    return RoutingResult(start, instance.mission_time(start), None, TIME_LIMIT)
+
+
+def _is_plan(instance: RoutingInstance, tours: tuple[tuple[int, ...], ...]) -> bool:
+    """``tours`` visit every node but the base once, from and back to the base, within the
+    batteries, with the forced number of UAVs when there is one."""
+    times = np.asarray(instance.times, dtype=float)
+    if len(tours) != instance.slot_count:
+        return False
+    for k, tour in enumerate(tours):
+        if tour and (tour[0] != BASE_NODE or tour[-1] != BASE_NODE
+                     or sum(times[k, a, b] for a, b in pairwise(tour)) > float(instance.batteries[k])):
+            return False
+    launched = sum(1 for tour in tours if tour)
+    if instance.uav_count is not None and launched != instance.uav_count:
+        return False
+    visited = sorted(node for tour in tours for node in tour[1:-1])
+    return visited == list(range(1, instance.node_count))
