@@ -25,6 +25,12 @@ the aircraft must have there, leaving it fixes the heading it has.
   of the way home, circling whole turns of radius r where the way is shorter; a multirotor descends and
   climbs vertically at the row's lead-in start and lead-out end (eq. 28).
 
+- **Terrain** (issue 18, :mod:`..terrain`): each row flown at its own heights (eq. 40; a fixed wing's
+  raised to its climb envelope, eq. 42), its lead-in and lead-out level at its ends' heights. Every leg
+  between two heights changes them as the transit layer does (eq. 41, eq. 28's rule on any leg): a fixed
+  wing over v·|Δz| / w metres, whole turns where the way is shorter, a multirotor |Δz| / w on the spot; a
+  multirotor's row takes its climbs too (eq. 43).
+
 With :data:`.vehicle.PAPER_MODEL` every term vanishes: r = 0, L_in = 0, no climb, descent or stops, and the
 times are the paper's straight-line C_ij / V^k exactly.
 """
@@ -35,8 +41,11 @@ from math import atan2, cos, sin, sqrt
 
 import numpy as np
 
+from ..errors import PlanningError
 from ..geometry.rows import Point, Row
+from ..i18n import tr
 from ..mission.fleet import Fleet, Uav
+from ..terrain.profile import climb_delays, row_heights
 from .dubins import dubins_lengths
 from .vehicle import FIXED_WING, FlightModel
 
@@ -101,6 +110,7 @@ class LegModel:
         self.exit_xy[1::2], self.exit_heading[1::2] = starts - lead * unit, headings + np.pi
         self.field_heading = float(headings[0]) if len(headings) else 0.0
         self._base_poses(model)
+        self._heights(model)
 
     def _base_poses(self, model: FlightModel) -> None:
         """The take-off's end pose and the landing approach's start pose (eqs. 20–21)."""
@@ -112,9 +122,46 @@ class LegModel:
             if fixed_wing and model.climb_rate_ms else 0.0
         self.approach_m = self.speed * model.transit_m / model.descent_rate_ms \
             if fixed_wing and model.descent_rate_ms else 0.0
-        self.layer_change_m = model.transit_m - model.altitude_m
         self.exit_xy[0], self.exit_heading[0] = self.base + self.climb_m * direction, heading
         self.entry_xy[0], self.entry_heading[0] = self.base - self.approach_m * direction, heading
+
+    def climb_slope(self) -> float | None:
+        """The steepest slope a fixed wing flies a row at, either way: min(w_c, w_d) / v (eq. 42); None for
+        a multirotor (it slows down instead, eq. 43) or without both rates."""
+        model = self.model
+        if model.vehicle_type != FIXED_WING or not (model.climb_rate_ms and model.descent_rate_ms):
+            return None
+        return min(model.climb_rate_ms, model.descent_rate_ms) / self.speed
+
+    def _heights(self, model: FlightModel) -> None:
+        """Each row's heights (eq. 40, 42) and each node's entry and exit height: a row end's, or the
+        transit layer at the base (the climb's top and the approach's start)."""
+        self.profiles = tuple(row_heights(row, model.altitude_m, self.climb_slope()) for row in self.rows)
+        first = np.array([heights[0] for _, heights in self.profiles])
+        last = np.array([heights[-1] for _, heights in self.profiles])
+        self.node_z = np.full(2 * len(self.rows) + 1, model.transit_m)
+        self.node_z[1::2], self.node_z[2::2] = first, last
+        changes = self.node_z[None, :] != self.node_z[:, None]
+        if model.vehicle_type == FIXED_WING and not model.turns_on_arcs and np.any(changes) and (
+                model.climb_rate_ms or model.descent_rate_ms):
+            raise PlanningError(tr("Rows at several heights need the fixed wing's TURN_RADIUS (more than "
+                                   "0 m): it circles to climb or descend where the way between them is too "
+                                   "short."),
+                                "TURN_RADIUS")
+
+    def height_change(self, rise_m):
+        """What a change of ``rise_m`` metres of height takes (eqs. 28, 41): for a fixed wing the metres of
+        ground it flies while climbing at w_c or descending at w_d; for a multirotor the seconds of a
+        vertical climb or descent on the spot; 0 for a rate not given. Vectorised."""
+        model, rise = self.model, np.asarray(rise_m, dtype=float)
+        up = rise / model.climb_rate_ms if model.climb_rate_ms else np.zeros_like(rise)
+        down = -rise / model.descent_rate_ms if model.descent_rate_ms else np.zeros_like(rise)
+        seconds = np.where(rise > 0, up, np.where(rise < 0, down, 0.0))
+        return self.speed * seconds if model.vehicle_type == FIXED_WING else seconds
+
+    def leg_rise(self) -> np.ndarray:
+        """(N, N) metres of height from each node's exit to each node's entry."""
+        return self.node_z[None, :] - self.node_z[:, None]
 
     def lead_time(self) -> np.ndarray:
         """(R,) seconds of each row's lead-in (= its lead-out): L_in / v, or the accelerating part of the
@@ -125,13 +172,26 @@ class LegModel:
         return np.array([time_into_segment(lead, length + 2 * lead, self.speed, model.acceleration_ms2)
                          for length in self.row_lengths])
 
-    def pass_time(self) -> np.ndarray:
-        """(R,) seconds over each row itself, end to end."""
+    def pass_time(self, reverse: bool = False) -> np.ndarray:
+        """(R,) seconds over each row itself, end to end (from its end to its start with ``reverse``): L / v,
+        a multirotor's part of its stop-to-stop run (eq. 22) and the seconds its climbs add (eq. 43)."""
         lead, model = self.model.lead_in_m, self.model
         if not model.stops_at_corners:
             return self.row_lengths / self.speed
         total = stop_to_stop_time(self.row_lengths + 2 * lead, self.speed, model.acceleration_ms2)
-        return np.asarray(total) - 2 * self.lead_time()
+        return np.asarray(total) - 2 * self.lead_time() + np.array(
+            [self.climb_delays(index, reverse).sum() for index in range(len(self.rows))])
+
+    def climb_delays(self, index: int, reverse: bool) -> np.ndarray:
+        """A multirotor's seconds beyond Δs / v on each piece of row ``index`` (0-based) flown forward or
+        back (eq. 43); zeros for a fixed wing, whose heights follow its envelope (eq. 42)."""
+        distances, heights = self.profiles[index]
+        if reverse:
+            distances, heights = distances[-1] - distances[::-1], heights[::-1]
+        if self.model.vehicle_type == FIXED_WING:
+            return np.zeros(len(distances) - 1)
+        model = self.model
+        return climb_delays(distances, heights, self.speed, model.climb_rate_ms, model.descent_rate_ms)
 
     def vertical_times(self) -> tuple[float, float]:
         """Seconds of a multirotor's climb over the base and descent onto it (eq. 23); 0 for a fixed-wing,
@@ -142,17 +202,6 @@ class LegModel:
         climb = model.transit_m / model.climb_rate_ms if model.climb_rate_ms else 0.0
         descent = model.transit_m / model.descent_rate_ms if model.descent_rate_ms else 0.0
         return climb, descent
-
-    def layer_change(self) -> tuple[float, float]:
-        """(down, up): what changing between the transit layer and the rows' altitude takes (eq. 28) — for a
-        fixed wing the metres of ground it flies while descending (before the first row) or climbing (after
-        the last), at its rates; for a multirotor the seconds of a vertical descent or climb on the spot."""
-        model, change = self.model, self.layer_change_m
-        down = change / model.descent_rate_ms if change > 0 and model.descent_rate_ms else 0.0
-        up = change / model.climb_rate_ms if change > 0 and model.climb_rate_ms else 0.0
-        if model.vehicle_type == FIXED_WING:
-            return self.speed * down, self.speed * up
-        return down, up
 
     def loiter_turns(self, length_m, ground_m: float):
         """Whole turns a fixed wing circles where a way of ``length_m`` is too short for ``ground_m`` of
@@ -170,10 +219,8 @@ class LegModel:
                                     self.exit_heading[:, None], np.broadcast_to(entry_xy, (
                                         len(self.exit_xy), len(self.entry_xy), 2)),
                                     self.entry_heading[None, :], model.turn_radius_m)
-            down, up = self.layer_change()
             turn = 2 * np.pi * model.turn_radius_m
-            length[0, 1:] += turn * self.loiter_turns(length[0, 1:], down)
-            length[1:, 0] += turn * self.loiter_turns(length[1:, 0], up)
+            length += turn * self.loiter_turns(length, self.height_change(self.leg_rise()))
             return length / self.speed
         delta = entry_xy - exit_xy
         return np.asarray(stop_to_stop_time(np.hypot(delta[..., 0], delta[..., 1]), self.speed,
@@ -188,13 +235,10 @@ class LegModel:
         lead_in = lead + np.where(np.arange(len(lead)) == 0, descent + self.approach_m / self.speed, 0.0)
         times = times + lead_out[:, None] + lead_in[None, :]
         if self.model.vehicle_type != FIXED_WING:
-            down, up = self.layer_change()
-            times[0, 1:] += down
-            times[1:, 0] += up
-        passes = self.pass_time()
-        for index, seconds in enumerate(passes):
+            times += self.height_change(self.leg_rise())
+        for index, (forward, back) in enumerate(zip(self.pass_time(), self.pass_time(reverse=True))):
             start, end = 2 * index + 1, 2 * index + 2
-            times[start, end] = times[end, start] = seconds
+            times[start, end], times[end, start] = forward, back
         np.fill_diagonal(times, 0.0)
         return times
 

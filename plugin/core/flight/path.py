@@ -1,7 +1,8 @@
 """The line a UAV flies along its tour and the waypoints its mission commands, from :mod:`.legs`' poses.
 
 The line is what the outputs draw (route layer, KML): take-off climb, Dubins arcs (densified, vertices on
-the circles), lead-ins, rows, lead-outs, approach and descent, with the height above the base. The marks
+the circles), lead-ins, rows, lead-outs, approach and descent, with the height above the base; a row over
+terrain (issue 18) has a vertex and a ``terrain`` mark at each sample of its heights (eqs. 40, 42). The marks
 are the mission's waypoints (:data:`..mission.plan.MARK_KINDS`) with their times: row ends at the node
 times of the plan, lead-in and lead-out ends and the climb and approach points from the same leg model.
 """
@@ -23,11 +24,12 @@ from ..mission.plan import (
     LEAD_OUT,
     ROW_END,
     ROW_START,
+    TERRAIN,
     FlownPath,
     Waypoint,
 )
 from .dubins import Piece, dubins_pieces, trace
-from .legs import LegModel
+from .legs import LegModel, time_into_segment
 
 XYZ = tuple[float, float, float]
 
@@ -66,7 +68,6 @@ class _PathBuilder:
     def __init__(self, legs: LegModel, tour: Sequence[int], node_etas: np.ndarray, hold_s: float):
         self.legs, self.tour, self.etas = legs, tuple(tour), tuple(node_etas)
         model = legs.model
-        self.altitude = model.altitude_m
         self.transit = model.transit_m
         self.lead = model.lead_in_m
         self.lead_times = legs.lead_time()
@@ -83,19 +84,14 @@ class _PathBuilder:
         return float(self.lead_times[(node + 1) // 2 - 1])
 
     def connect(self, exit_node: int, entry_node: int, arrive_s: float) -> None:
-        """Fly from the exit pose of one node to the entry pose of the next, arriving at ``arrive_s``: at
-        the rows' altitude, or from or to the transit layer on the first and last ways (eq. 28); on a Dubins
-        path every vertex at its own time (constant speed) and height (constant climb or descent)."""
+        """Fly from the exit pose of one node to the entry pose of the next, arriving at ``arrive_s``: from
+        the one's height to the other's (the transit layer and the rows', eq. 28, or two rows', eq. 41); on a
+        Dubins path every vertex at its own time (constant speed) and height (constant climb or descent)."""
         legs = self.legs
-        down, up = legs.layer_change()
-        if exit_node == 0 and entry_node != 0:
-            z_from, z_to, change, loiter_first = self.transit, self.altitude, down, False
-        elif entry_node == 0 and exit_node != 0:
-            z_from, z_to, change, loiter_first = self.altitude, self.transit, up, True
-        else:
-            z_from, z_to, change, loiter_first = self.altitude, self.altitude, 0.0, False
+        z_from, z_to = float(legs.node_z[exit_node]), float(legs.node_z[entry_node])
+        change = float(legs.height_change(z_to - z_from))
         if legs.model.turns_on_arcs:
-            self._arcs(exit_node, entry_node, arrive_s, (z_from, z_to, change), loiter_first)
+            self._arcs(exit_node, entry_node, arrive_s, (z_from, z_to, change), z_to > z_from)
         else:
             self._straight(entry_node, arrive_s, z_from, z_to, change)
 
@@ -149,18 +145,46 @@ class _PathBuilder:
             drawing.mark(CLIMB, None, self.transit)
 
     def enter(self, node: int, eta_s: float) -> None:
-        """Lead-in to the row end ``node`` (its first end) and switch the camera on there."""
-        row = self.row_of(node)
+        """Lead-in to the row end ``node`` (its first end), level at its height, and switch the camera on
+        there."""
+        row, height = self.row_of(node), float(self.legs.node_z[node])
         if self.lead > 0:
-            self.drawing.mark(LEAD_IN, row.row_id, self.altitude)
-            self.drawing.line_to(row.start if node % 2 == 1 else row.end, self.altitude, eta_s)
-        self.drawing.mark(ROW_START, row.row_id, self.altitude)
+            self.drawing.mark(LEAD_IN, row.row_id, height)
+            self.drawing.line_to(row.start if node % 2 == 1 else row.end, height, eta_s)
+        self.drawing.mark(ROW_START, row.row_id, height)
+
+    def along(self, first: int, second: int, leave_s: float, arrive_s: float) -> None:
+        """The row from its end ``first`` to its end ``second``, camera on: a vertex and a ``terrain`` mark
+        at each inner sample of its heights, timed by the flight model (constant speed; a multirotor's
+        stop-to-stop run, eq. 22, and its climbs, eq. 43), then the row end."""
+        legs, row = self.legs, self.row_of(first)
+        index, reverse = (first + 1) // 2 - 1, first % 2 == 0
+        distances, heights = legs.profiles[index]
+        if reverse:
+            distances, heights = distances[-1] - distances[::-1], heights[::-1]
+        delays = np.concatenate(([0.0], np.cumsum(legs.climb_delays(index, reverse))))
+        direction = (np.asarray(row.end) - np.asarray(row.start)) / max(row.length, 1e-12)
+        origin = np.asarray(row.end if reverse else row.start, dtype=float)
+        sign = -1.0 if reverse else 1.0
+        model = legs.model
+        for along, height, delay in zip(distances[1:-1], heights[1:-1], delays[1:-1]):
+            if model.stops_at_corners:
+                run = row.length + 2 * self.lead
+                seconds = time_into_segment(self.lead + along, run, legs.speed, model.acceleration_ms2) \
+                    - time_into_segment(self.lead, run, legs.speed, model.acceleration_ms2)
+            else:
+                seconds = along / legs.speed
+            self.drawing.line_to(origin + sign * along * direction, float(height), leave_s + seconds + delay)
+            self.drawing.mark(TERRAIN, row.row_id, float(height))
+        self.drawing.line_to(row.start if second % 2 == 1 else row.end, float(heights[-1]), arrive_s)
+        self.drawing.mark(ROW_END, row.row_id, float(heights[-1]))
 
     def leave(self, node: int, eta_s: float) -> None:
-        """Lead-out from the row end ``node`` (its second end), camera off."""
+        """Lead-out from the row end ``node`` (its second end), level at its height, camera off."""
         if self.lead > 0:
-            self.drawing.line_to(self.legs.exit_xy[node], self.altitude, eta_s + self.lead_time_of(node))
-            self.drawing.mark(LEAD_OUT, self.row_of(node).row_id, self.altitude)
+            height = float(self.legs.node_z[node])
+            self.drawing.line_to(self.legs.exit_xy[node], height, eta_s + self.lead_time_of(node))
+            self.drawing.mark(LEAD_OUT, self.row_of(node).row_id, height)
 
     def hold(self, until_s: float) -> None:
         """Wait for the landing slot at the hold point, on the UAV's transit layer: a fixed wing circles
@@ -212,9 +236,7 @@ class _PathBuilder:
                 self.connect(a, b, arrival - self.lead_time_of(b))
                 self.enter(b, arrival)
             elif b != 0:
-                row = self.row_of(b)
-                self.drawing.line_to(row.start if b % 2 == 1 else row.end, self.altitude, arrival)
-                self.drawing.mark(ROW_END, row.row_id, self.altitude)
+                self.along(a, b, etas[index], arrival)
             else:
                 self.home(a, etas[index], arrival)
         drawing = self.drawing

@@ -21,6 +21,10 @@ class Row:
     end: Point
     line_index: int
     """Which sweep line (1..N_l, eq. 4) the row lies on; several rows share a line in exact mode."""
+    profile: tuple[tuple[float, float], ...] = ()
+    """The ground the row is flown ``ALTITUDE`` above (:mod:`..terrain`, eq. 40): (metres along the row from
+    ``start``, ground height above the base's ground, metres), from 0 to :attr:`length`, ascending. Empty:
+    the base's level all along (no DEM, or ``TERRAIN_MODE`` flat)."""
 
     @property
     def node_a(self) -> int:

@@ -30,9 +30,35 @@ HOLD = "hold"
 at its own altitude; the next mark (the approach, or the base) is where and when the wait ends."""
 APPROACH = "approach"
 """Fixed-wing: start of the landing descent, at flight altitude, on the approach line to the base."""
-MARK_KINDS = (BASE, CLIMB, LEAD_IN, ROW_START, ROW_END, LEAD_OUT, HOLD, APPROACH)
+TERRAIN = "terrain"
+"""Along a row flown over terrain (issue 18, ``TERRAIN_MODE`` follow): a point of its height profile, camera
+on, between its row_start and its row_end."""
+MARK_KINDS = (BASE, CLIMB, LEAD_IN, ROW_START, TERRAIN, ROW_END, LEAD_OUT, HOLD, APPROACH)
 """Every kind of waypoint a flown route carries, in the order they can appear: base, [climb], then per row
-[lead_in] row_start row_end [lead_out], then [hold], [approach], base."""
+[lead_in] row_start [terrain …] row_end [lead_out], then [hold], [approach], base."""
+
+
+SETUP, SWAP, CHARGE, TAKEOFF, LANDING = "setup", "swap", "charge", "takeoff", "landing"
+TASK_KINDS = (SETUP, SWAP, CHARGE, TAKEOFF, LANDING)
+
+@dataclass(frozen=True)
+class Task:
+    """One line of the crew's schedule: seconds from mission start."""
+
+    kind: str
+    """One of :data:`TASK_KINDS`."""
+    uav: int
+    """The UAV: its launch order in a plan (its slot in the fleet table inside :mod:`..sorties.schedule`)."""
+    sortie: int
+    """The sortie the task prepares (setup, swap), flies (take-off, landing) or recharges the battery of."""
+    start_s: float
+    end_s: float
+    operator: int | None = None
+    """1 … O for setups and swaps; None for the rest."""
+    charger: int | None = None
+    """1 … C for charges."""
+    battery: int | None = None
+    """1 … B_k: the UAV's battery flown in the sortie (or charged)."""
 
 
 @dataclass(frozen=True)
