@@ -58,7 +58,7 @@ from .routing.graph import (
     path_time,
     position_of,
     row_count,
-    shortest_times_from,
+    row_trips,
     start_node,
 )
 from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
@@ -200,14 +200,7 @@ def _explain_infeasible(rows: tuple[Row, ...], fleet: Fleet, times: np.ndarray) 
     """Raise :class:`InfeasibleMission` when eq. 8 obviously cannot hold, before any solve."""
     batteries = np.array([uav.usable_flight_s for uav in fleet.uavs])
     longest = int(np.argmax(batteries))
-    trips = np.empty((fleet.size, len(rows)))
-    for k in range(fleet.size):
-        outbound = shortest_times_from(times[k], BASE_NODE)
-        inbound = shortest_times_from(times[k].T, BASE_NODE)
-        for index in range(len(rows)):
-            s, e = start_node(index + 1), end_node(index + 1)
-            trips[k, index] = min(outbound[s] + times[k, s, e] + inbound[e],
-                                  outbound[e] + times[k, e, s] + inbound[s])
+    trips = np.array([row_trips(times[k]) for k in range(fleet.size)])
     for index, row in enumerate(rows):
         if np.all(trips[:, index] > batteries):
             raise InfeasibleMission(

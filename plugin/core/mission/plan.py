@@ -41,6 +41,7 @@ MARK_KINDS = (BASE, CLIMB, LEAD_IN, ROW_START, TERRAIN, ROW_END, LEAD_OUT, HOLD,
 SETUP, SWAP, CHARGE, TAKEOFF, LANDING = "setup", "swap", "charge", "takeoff", "landing"
 TASK_KINDS = (SETUP, SWAP, CHARGE, TAKEOFF, LANDING)
 
+
 @dataclass(frozen=True)
 class Task:
     """One line of the crew's schedule: seconds from mission start."""

@@ -58,34 +58,42 @@ def pass_links(times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> np.ndar
     return link
 
 
-def _smallest_sum(values: np.ndarray, count: int) -> float:
-    return float(np.sort(values)[:count].sum())
+def _smallest_sums(values: np.ndarray) -> np.ndarray:
+    """(R + 1,) the sum of the m smallest ``values`` for m = 0 … R."""
+    return np.concatenate(([0.0], np.cumsum(np.sort(values))))
 
 
-def flight_lower_bound(instance: RoutingInstance, launched: int) -> float:
-    """F(m): total flight any ``launched`` tours covering every row need, at least (see above)."""
+def flight_lower_bounds(instance: RoutingInstance) -> np.ndarray:
+    """(R + 1,) F(m) for m = 0 … R tours (see above; F(0) is inf: no tour flies no row)."""
     rows = row_count(instance.node_count)
-    if launched > rows:
-        return inf
     fastest = np.min(np.asarray(instance.times, dtype=float), axis=0)
     first, last = pass_nodes(rows)
     along = fastest[first, last]                                  # (R, 2)
     out_of_base = fastest[BASE_NODE, first]                       # (R, 2)
     home = fastest[last, BASE_NODE]                               # (R, 2)
     if rows == 1:
-        return float(np.min(out_of_base + along + home))
+        return np.array([inf, float(np.min(out_of_base + along + home))])
     link = pass_links(fastest, rows, instance.avoid_diagonals)
     to_next = link.min(axis=(2, 3))                               # (R, 2): cheapest leg on to a row
     from_previous = link.min(axis=(0, 1))                         # (R, 2): cheapest leg in from a row
-    exits = _work(along + to_next, along + home, out_of_base.min(axis=1), launched)
-    entries = _work(along + from_previous, along + out_of_base, home.min(axis=1), launched)
-    return max(exits, entries)
+    exits = _work(along + to_next, along + home, out_of_base.min(axis=1))
+    entries = _work(along + from_previous, along + out_of_base, home.min(axis=1))
+    bounds = np.maximum(exits, entries)
+    bounds[0] = inf
+    return bounds
 
 
-def _work(onward: np.ndarray, terminal: np.ndarray, base_legs: np.ndarray, launched: int) -> float:
-    """Σ_r g_r + (m smallest h_r − g_r) + (m smallest base legs), g and h minimised over o."""
+def flight_lower_bound(instance: RoutingInstance, launched: int) -> float:
+    """F(m): total flight any ``launched`` tours covering every row need, at least (see above)."""
+    rows = row_count(instance.node_count)
+    return inf if launched > rows else float(flight_lower_bounds(instance)[launched])
+
+
+def _work(onward: np.ndarray, terminal: np.ndarray, base_legs: np.ndarray) -> np.ndarray:
+    """Σ_r g_r + (m smallest h_r − g_r) + (m smallest base legs) for m = 0 … R, g and h minimised
+    over o."""
     g, h = onward.min(axis=1), terminal.min(axis=1)
-    return float(g.sum()) + _smallest_sum(h - g, launched) + _smallest_sum(base_legs, launched)
+    return float(g.sum()) + _smallest_sums(h - g) + _smallest_sums(base_legs)
 
 
 def sortie_lower_bound(instance: RoutingInstance, slot: int) -> float:

@@ -118,6 +118,17 @@ def least_total_flight(times: np.ndarray, tours: int) -> float:
     return total
 
 
+def row_trips(times_k: np.ndarray) -> np.ndarray:
+    """(R,) the least flight of a tour that flies the row at each position alone: base → row (either way)
+    → base, by the quickest paths (a sortie with that row flies at least this long)."""
+    times_k = np.asarray(times_k, dtype=float)
+    outbound = shortest_times_from(times_k, BASE_NODE)
+    inbound = shortest_times_from(times_k.T, BASE_NODE)
+    starts, ends = pass_nodes(row_count(times_k.shape[0]))[0].T
+    return np.minimum(outbound[starts] + times_k[starts, ends] + inbound[ends],
+                      outbound[ends] + times_k[ends, starts] + inbound[starts])
+
+
 def shortest_times_from(times_k: np.ndarray, source: int) -> np.ndarray:
     """(N,) least time from ``source`` to every node over the complete graph (dense Dijkstra).
 

@@ -1,0 +1,120 @@
+"""The pipeline for plans of sorties (issue 17): bound, constructions, local search, the exact search.
+
+1. The bound of eqs. 36–38 (:mod:`.bound`); no (m, S) allowed: infeasible.
+2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, and the
+   given seed plans (the single-sortie plan of :mod:`..routing.pipeline`, when one exists); the best few
+   go on.
+3. The local search (:class:`.search.LocalSearch`) on each in turn, until the limit's share or a plan meets
+   the bound within the gap.
+4. For small jobs (:data:`.exact.MAX_EXACT_ROWS` rows, one kind of UAV) the exact search of :mod:`.exact`
+   with the time left: when it ends, the plan is proven optimal.
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from ..errors import SolveCancelled
+from ..mission.fleet import Fleet
+from ..routing.budget import TOLERANCE
+from ..routing.instance import OPTIMAL, TIME_LIMIT, RoutingInstance
+from .bound import sorties_lower_bound
+from .exact import exact_plan
+from .schedule import FlightKey
+from .search import (
+    FILLS,
+    LocalSearch,
+    SortieCosts,
+    SortiePlan,
+    canonical_slots,
+    construct,
+    construct_by_deadline,
+)
+
+SEARCH_SHARE = 0.7
+"""Share of the time limit for the local search when the exact search may follow."""
+STARTS = 3
+"""Constructions taken on to the local search."""
+
+
+@dataclass(frozen=True)
+class SortieResult:
+    tours: dict[FlightKey, tuple[int, ...]]
+    """(slot, sortie) → its tour in node indices of :mod:`..routing.graph`."""
+    order: list[FlightKey]
+    """The crew's task list (:mod:`.schedule`)."""
+    mission_s: float
+    status: str
+    lower_bound_s: float
+
+
+def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int], time_limit_s: float,
+                  mip_gap: float, should_stop: Callable[[], bool],
+                  on_progress: Callable[[float, float], None] | None = None,
+                  seeds: Sequence[SortiePlan] = ()) -> SortieResult | None:
+    """The best plan of sorties found within ``time_limit_s`` (module docstring), or None when there is
+    none (the bound is infinite, or no construction fits the batteries)."""
+    deadline = time.monotonic() + time_limit_s
+    bound = sorties_lower_bound(instance, fleet)
+    if bound == float("inf"):
+        return None
+    costs = SortieCosts(instance, fleet)
+    starts = _starts(costs, sweep, seeds, bound, should_stop)
+    if not starts:
+        return None
+    hear = on_progress or (lambda mission, lower: None)
+    hear(costs.key(starts[0])[0], bound)
+    target = bound * (1 + max(mip_gap, TOLERANCE))
+    exact_possible = _one_kind(fleet)
+    share = SEARCH_SHARE if exact_possible else 1.0
+    best = _searched(costs, starts, time.monotonic() + (deadline - time.monotonic()) * share, target,
+                     should_stop, lambda mission: hear(mission, bound))
+    mission = costs.key(best)[0]
+    status = OPTIMAL if mission <= target else TIME_LIMIT
+    if status != OPTIMAL and exact_possible:
+        proven = exact_plan(costs, best, deadline, should_stop)
+        if proven is not None:
+            best, status = proven, OPTIMAL
+            mission = bound = costs.key(proven)[0]
+    hear(mission, bound)
+    tours = {(slot, index + 1): costs.nodes(slot, passes)
+             for slot, sorties in best.sorties.items() for index, passes in enumerate(sorties)}
+    return SortieResult(tours, list(best.order), mission, status, min(bound, mission))
+
+
+def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan], low: float,
+            should_stop: Callable[[], bool]) -> list[SortiePlan]:
+    """The feasible seeds and the constructions for every m — each fill, and cut to land by the least
+    mission time reached (bisection from the bound ``low``) — best first."""
+    slots = canonical_slots(costs.fleet)
+    starts = [plan for plan in seeds if costs.feasible(plan)]
+    for m in range(1, costs.fleet.size + 1):
+        made = [plan for plan in (construct(costs, slots[:m], sweep, fill) for fill in FILLS) if plan]
+        if should_stop():
+            raise SolveCancelled()
+        if made:
+            high = min(costs.key(plan)[0] for plan in made)
+            timed = construct_by_deadline(costs, slots[:m], sweep, low, high, should_stop)
+            starts += made + ([timed] if timed is not None else [])
+    return sorted(starts, key=costs.key)
+
+
+def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: float,
+              should_stop: Callable[[], bool], on_better: Callable[[float], None]) -> SortiePlan:
+    """The best plan the local search makes of the first :data:`STARTS` starts by ``end``."""
+    best = starts[0]
+    for index, start in enumerate(starts[:STARTS]):
+        if costs.key(best)[0] <= target:
+            break
+        share = (end - time.monotonic()) / (min(STARTS, len(starts)) - index)
+        improved = LocalSearch(costs, time.monotonic() + share, should_stop, on_better).improve(start)
+        if should_stop():
+            raise SolveCancelled()
+        if costs.key(improved) < costs.key(best):
+            best = improved
+    return best
+
+
+def _one_kind(fleet: Fleet) -> bool:
+    return len({(uav.speed_ms, uav.flight, uav.usable_flight_s, uav.batteries) for uav in fleet.uavs}) == 1
