@@ -14,7 +14,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QDateTime, QTime
 
 from ..core.i18n import tr
-from ..core.mission.plan import APPROACH, BASE, CLIMB, HOLD, LEAD_IN, LEAD_OUT, ROW_END, ROW_START
+from ..core.mission.plan import APPROACH, BASE, CLIMB, HOLD, LEAD_IN, LEAD_OUT, ROW_END, ROW_START, TERRAIN
 from ..core.units import minutes
 from .compat import (
     DATETIME_PARAMETER,
@@ -50,10 +50,10 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
                                                   waypoint_fields, WKB_POINT_Z, crs)
     rows_sink, rows_id = alg.parameterAsSink(parameters, "OUTPUT_ROWS", context, row_fields,
                                              WKB_LINESTRING, crs)
-    visits = {}
+    visits, lift = {}, area_rows.z_offset_m  # Z above sea level with a DEM (issue 18), else above the base
     for route in plan.routes:
         feature = QgsFeature(route_fields)
-        feature.setGeometry(to_qgis_line_zm(frame, route.flown.points,
+        feature.setGeometry(to_qgis_line_zm(frame, [(x, y, z + lift) for x, y, z in route.flown.points],
                                             [minutes(t) for t in route.flown.times]))
         flight = route.uav.flight
         feature.setAttributes([route.launch_order, route.uav.name, minutes(route.setup_delay_s),
@@ -65,7 +65,7 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
         add_feature(routes, feature)
         for seq, wp in enumerate(route.flown.marks, start=1):
             point = QgsFeature(waypoint_fields)
-            point.setGeometry(to_qgis_point(frame, wp.xy, wp.alt_m))
+            point.setGeometry(to_qgis_point(frame, wp.xy, wp.alt_m + lift))
             point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, wp.alt_m,
                                  minutes(wp.eta_s)])
             add_feature(waypoints, point)
@@ -117,8 +117,8 @@ def write_conflicts(alg, parameters, context, area_rows, plan) -> dict:
 
 DEFAULT_START = QTime(9, 0)
 """MISSION_START left empty: today at 09:00, local time."""
-SEGMENT_AFTER = {BASE: "departure", CLIMB: "transit", LEAD_IN: "lead_in", ROW_START: "row", ROW_END: "turn",
-                 LEAD_OUT: "turn", HOLD: "hold", APPROACH: "landing"}
+SEGMENT_AFTER = {BASE: "departure", CLIMB: "transit", LEAD_IN: "lead_in", ROW_START: "row", TERRAIN: "row",
+                 ROW_END: "turn", LEAD_OUT: "turn", HOLD: "hold", APPROACH: "landing"}
 """The kind of flight from a mark to the next: from the base (take-off, climb, way to the first row), a row
 (camera on), a turn between rows, a hold for the landing slot, a fixed wing's landing descent; after the last
 row, the way home is ``return``."""
@@ -209,7 +209,7 @@ def write_positions(alg, parameters, context, area_rows, plan) -> dict:
         else:
             local = tuple((*mark.xy, mark.alt_m) for mark in flown.marks)
             times = [mark.eta_s for mark in flown.marks]
-        vertices = [(*frame.point_to_source((x, y)), z) for x, y, z in local]
+        vertices = [(*frame.point_to_source((x, y)), z + area_rows.z_offset_m) for x, y, z in local]
         kinds = segment_kinds(flown.marks)
         kind_times = [when for when, _ in kinds]
         for t in sample_times(times[0], times[-1], step_s):
@@ -218,7 +218,7 @@ def write_positions(alg, parameters, context, area_rows, plan) -> dict:
             feature.setGeometry(QgsGeometry(QgsPoint(x, y, z)))
             kind = kinds[max(0, bisect_right(kind_times, t) - 1)][1] if kinds else ""
             feature.setAttributes([route.launch_order, route.uav.name, minutes(t),
-                                   start.addSecs(t), z, kind])
+                                   start.addSecs(t), z - area_rows.z_offset_m, kind])
             add_feature(sink, feature)
     return {"OUTPUT_POSITIONS": dest_id}
 

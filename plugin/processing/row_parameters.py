@@ -39,11 +39,13 @@ from ..core.geometry.camera_presets import (
     user_presets_path,
 )
 from ..core.i18n import tr, tr_noop
+from ..core.terrain.layout import lay_out_over_terrain
 from . import engine
 from .compat import NUMBER_DOUBLE, NUMBER_INTEGER, SOURCE_POLYGON
 from .coverage_outputs import report_coverage
 from .named_enum import NamedEnumParameter, enum_name
 from .qgis_io import crs_text, source_geometries
+from .terrain_parameters import optional_base, read_terrain, report_terrain
 
 
 def area_mode_labels() -> list[str]:
@@ -282,8 +284,8 @@ def photo_outputs(settings: RowSettings, area_rows: AreaRows, speed_ms: float | 
     }
     if speed_ms is not None:
         outputs["PHOTO_INTERVAL_S"] = check_trigger_interval(
-            settings.camera, settings.altitude_m, settings.front_overlap, speed_ms,
-            settings.min_trigger_interval_s)
+            settings.camera, area_rows.layout_height_m or settings.altitude_m, settings.front_overlap,
+            speed_ms, settings.min_trigger_interval_s)
     return outputs
 
 
@@ -303,6 +305,16 @@ class AreaRows:
     shape IMAGE_WIDTH × IMAGE_HEIGHT (eq. 24), else a 4:3 sensor; always known."""
     coverage: object = None
     """:class:`..core.geometry.coverage.Coverage` of the rows' photo strips over the area."""
+    terrain: object = None
+    """:class:`..core.terrain.dem.Terrain` with a DEM (issue 18), else None (the ground flat at the base)."""
+    layout_height_m: float | None = None
+    """With a DEM, the height above the ground the rows and the photo spacing are laid out for (eq. 45)."""
+
+    @property
+    def z_offset_m(self) -> float:
+        """What turns a height above the base into the layers' Z: the base's elevation above sea level with a
+        DEM, else 0 (heights stay relative to the base)."""
+        return self.terrain.base_elevation_m if self.terrain is not None else 0.0
 
 
 def compute_rows(alg, parameters, context, feedback) -> tuple[RowSettings, AreaRows]:
@@ -317,13 +329,26 @@ def compute_rows(alg, parameters, context, feedback) -> tuple[RowSettings, AreaR
     frame = engine.crs.local_frame_for(area, crs_text(source.sourceCrs()))
     area_local = frame.to_local(area)
     engine.area.check_extent(area_local)
-    decomposition = engine.decomposition.decompose(
-        area_local, footprint_width(settings.camera, settings.altitude_m), settings.side_overlap,
-        settings.row_heading_deg, settings.area_mode, settings.max_rows)
+    terrain = read_terrain(alg, parameters, context, frame, area_local, optional_base(
+        alg, parameters, context, source.sourceCrs(), frame), feedback)
+
+    def decompose(height_m: float):
+        return engine.decomposition.decompose(
+            area_local, footprint_width(settings.camera, height_m), settings.side_overlap,
+            settings.row_heading_deg, settings.area_mode, settings.max_rows)
+
+    layout_height = settings.altitude_m
+    if terrain is None:
+        decomposition = decompose(settings.altitude_m)
+    else:
+        laid_out = lay_out_over_terrain(decompose, terrain, settings.altitude_m,
+                                        lambda height: footprint_width(settings.camera, height))
+        decomposition, layout_height = laid_out.decomposition, laid_out.layout_height_m
+        report_terrain(feedback, settings, terrain, laid_out)
     notes = notes + tuple(frame.notes) + tuple(decomposition.notes)
     for note in notes:
         feedback.pushWarning(note)
-    spacing = trigger_spacing(settings.camera, settings.altitude_m, settings.front_overlap)
+    spacing = trigger_spacing(settings.camera, layout_height, settings.front_overlap)
     feedback.pushInfo(photo_spacing_note(settings.camera, spacing, settings.front_overlap))
     if settings.min_trigger_interval_s:
         feedback.pushInfo(tr("The camera needs at least {interval:g} s between photos: with photos "
@@ -333,4 +358,4 @@ def compute_rows(alg, parameters, context, feedback) -> tuple[RowSettings, AreaR
     coverage = engine.coverage.coverage_of(area_local, decomposition)
     report_coverage(feedback, coverage)
     return settings, AreaRows(source.sourceName(), source.sourceCrs(), frame, area_local, decomposition,
-                              notes, spacing, coverage)
+                              notes, spacing, coverage, terrain, layout_height if terrain else None)

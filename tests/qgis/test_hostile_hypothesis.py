@@ -56,12 +56,14 @@ PLAN_NUMBERS = ("SENSOR_WIDTH", "FOCAL_LENGTH", "ALTITUDE", "TARGET_GSD", "SIDE_
                 "SENSOR_HEIGHT", "IMAGE_WIDTH", "IMAGE_HEIGHT", "FRONT_OVERLAP", "MAX_ROWS", "MAX_UAVS",
                 "OPERATORS", "SETUP_TIME", "MAX_FLIGHT_TIME", "SPEED", "TIME_LIMIT", "MIP_GAP", "MAX_BANK",
                 "TURN_RADIUS", "LEAD_IN", "CLIMB_RATE", "DESCENT_RATE", "ACCELERATION", "BATTERY_RESERVE",
-                "LANDING_HEADING", "SEPARATION", "ALTITUDE_STEP", "LAUNCH_INTERVAL", "LANDING_INTERVAL")
+                "LANDING_HEADING", "SEPARATION", "ALTITUDE_STEP", "LAUNCH_INTERVAL", "LANDING_INTERVAL",
+                "TERRAIN_SPACING", "MIN_CLEARANCE")
 ROWS_NUMBERS = ("SENSOR_WIDTH", "FOCAL_LENGTH", "ALTITUDE", "TARGET_GSD", "SIDE_OVERLAP", "SWEEP_ANGLE",
-                "SENSOR_HEIGHT", "IMAGE_WIDTH", "IMAGE_HEIGHT", "FRONT_OVERLAP", "MAX_ROWS")
+                "SENSOR_HEIGHT", "IMAGE_WIDTH", "IMAGE_HEIGHT", "FRONT_OVERLAP", "MAX_ROWS", "TERRAIN_SPACING",
+                "MIN_CLEARANCE")
 PLAN_ENUMS = ("CAMERA", "AREA_MODE", "BALANCING", "FORMULATION", "SOLVER", "FLIGHT_MODEL", "VEHICLE_TYPE",
-              "SEPARATION_MODE")
-ROWS_ENUMS = ("CAMERA", "AREA_MODE")
+              "SEPARATION_MODE", "TERRAIN_MODE")
+ROWS_ENUMS = ("CAMERA", "AREA_MODE", "TERRAIN_MODE")
 ROW_LAYOUT = {"INPUT", "CAMERA", "SENSOR_WIDTH", "FOCAL_LENGTH", "ALTITUDE", "TARGET_GSD", "SIDE_OVERLAP",
               "SWEEP_ANGLE", "AREA_MODE", "SENSOR_HEIGHT", "IMAGE_WIDTH", "IMAGE_HEIGHT", "FRONT_OVERLAP",
               "MAX_ROWS"}
@@ -321,10 +323,10 @@ def check_rows(result):
 def test_the_lists_here_are_every_parameter(plugin):
     """A parameter added to an algorithm must join these strategies."""
     plan, rows = labels(PLAN), labels(ROWS)
-    others = {"INPUT", "BASE", "FLEET", "AVOID_DIAGONALS", "POSITION_STEP", "MISSION_START"}
+    others = {"INPUT", "BASE", "FLEET", "AVOID_DIAGONALS", "POSITION_STEP", "MISSION_START", "DEM"}
     assert set(plan) - others - {
         k for k in plan if k.startswith("OUTPUT_")} == set(PLAN_NUMBERS) | set(PLAN_ENUMS)
-    assert set(rows) - {"INPUT"} - {k for k in rows if k.startswith("OUTPUT")} == \
+    assert set(rows) - {"INPUT", "DEM", "BASE"} - {k for k in rows if k.startswith("OUTPUT")} == \
         set(ROWS_NUMBERS) | set(ROWS_ENUMS)
 
 

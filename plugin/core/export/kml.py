@@ -2,8 +2,9 @@
 
 Each folder holds the UAV's closed tour as a line — the line it flies, turns, lead-ins, climb and approach
 included, when the route carries it (:attr:`.records.ExportRoute.path`), else straight between its
-waypoints — and its waypoints as points, at their height above the launch point (``relativeToGround``), in
-the UAV's colour: the row ends as circles, the other commanded points (end of the climb, lead-ins,
+waypoints — and its waypoints as points, at their height above the launch point (``relativeToGround``), or
+in metres above sea level (``absolute``) when the mission carries the launch point's elevation from a DEM,
+in the UAV's colour: the row ends as circles, the other commanded points (end of the climb, lead-ins,
 lead-outs, start of the approach) as smaller diamonds. The survey area and the
 base sit outside the folders, on the ground.
 """
@@ -18,7 +19,7 @@ from typing import BinaryIO
 
 from ..flight.vehicle import FIXED_WING
 from ..i18n import tr
-from ..mission.plan import APPROACH, BASE, CLIMB, HOLD, LEAD_IN, LEAD_OUT, ROW_END, ROW_START
+from ..mission.plan import APPROACH, BASE, CLIMB, HOLD, LEAD_IN, LEAD_OUT, ROW_END, ROW_START, TERRAIN
 from .palette import kml_color
 from .records import (
     ExportMission,
@@ -32,6 +33,8 @@ NS = "http://www.opengis.net/kml/2.2"
 ET.register_namespace("", NS)
 
 FLIGHT_ALTITUDE_MODE = "relativeToGround"
+ABSOLUTE_ALTITUDE_MODE = "absolute"
+"""With a DEM (:attr:`.records.ExportMission.home_amsl_m`): the flight in metres above sea level."""
 GROUND_ALTITUDE_MODE = "clampToGround"
 ROUTE_WIDTH = "3"
 AREA_WIDTH = "2"
@@ -131,6 +134,8 @@ def _waypoint_what(waypoint: ExportWaypoint) -> str:
         return tr("Row {row} start, camera on").format(row=row)
     if waypoint.kind == ROW_END:
         return tr("Row {row} end, camera off").format(row=row)
+    if waypoint.kind == TERRAIN:
+        return tr("Along row {row}, following the ground, camera on").format(row=row)
     if waypoint.kind == LEAD_IN:
         return (tr("Lead-in to row {row}, camera off").format(row=row) if row is not None
                 else tr("Lead-in to the next row, camera off"))
@@ -155,26 +160,31 @@ def _waypoint_description(waypoint: ExportWaypoint) -> str:
     ))
 
 
-def _flight_geometry(placemark: ET.Element, tag: str, points: Iterable[Coordinate], extrude: bool) -> None:
+def _flight_geometry(placemark: ET.Element, tag: str, points: Iterable[Coordinate], extrude: bool,
+                     home_amsl_m: float | None = None) -> None:
+    """The flight's line or point: heights above the launch point (``relativeToGround``), or, with the
+    launch point's elevation, metres above sea level (``absolute``)."""
     geometry = _sub(placemark, tag)
     _sub(geometry, "extrude", "1" if extrude else "0")
     if tag == "LineString":
         _sub(geometry, "tessellate", "0")
-    _sub(geometry, "altitudeMode", FLIGHT_ALTITUDE_MODE)
-    _sub(geometry, "coordinates", _coordinates(points))
+    _sub(geometry, "altitudeMode", FLIGHT_ALTITUDE_MODE if home_amsl_m is None else ABSOLUTE_ALTITUDE_MODE)
+    lift = home_amsl_m or 0.0
+    _sub(geometry, "coordinates", _coordinates((lon, lat, alt + lift) for lon, lat, alt in points))
 
 
-def _add_route_folder(document: ET.Element, route: ExportRoute, extrude: bool) -> None:
+def _add_route_folder(document: ET.Element, route: ExportRoute, extrude: bool,
+                      home_amsl_m: float | None = None) -> None:
     folder = _sub(document, "Folder")
     _sub(folder, "name", tr("UAV {k} — {name}").format(k=route.uav, name=route.name))
     style = _style_id(route)
     line = _placemark(folder, tr("Route of {name}").format(name=route.name), style, _route_description(route))
     flown = route.path or tuple((w.lon, w.lat, w.alt_m) for w in route.waypoints)
-    _flight_geometry(line, "LineString", flown, extrude)
+    _flight_geometry(line, "LineString", flown, extrude, home_amsl_m)
     for waypoint in route.waypoints:
         point = _placemark(folder, str(waypoint.seq), _style_id(route, waypoint.kind),
                            _waypoint_description(waypoint))
-        _flight_geometry(point, "Point", [(waypoint.lon, waypoint.lat, waypoint.alt_m)], extrude)
+        _flight_geometry(point, "Point", [(waypoint.lon, waypoint.lat, waypoint.alt_m)], extrude, home_amsl_m)
 
 
 def _closed(ring: tuple[LonLat, ...]) -> tuple[LonLat, ...]:
@@ -211,7 +221,7 @@ def build_kml(mission: ExportMission, extrude: bool = False) -> ET.Element:
         _add_area(document, mission.area_rings)
     _add_base(document, mission.base)
     for route in mission.routes:
-        _add_route_folder(document, route, extrude)
+        _add_route_folder(document, route, extrude, mission.home_amsl_m)
     ET.indent(root)
     return root
 

@@ -21,7 +21,18 @@ from typing import BinaryIO
 from ..errors import PlanningError
 from ..flight.vehicle import FIXED_WING, VEHICLE_TYPES
 from ..i18n import tr
-from ..mission.plan import APPROACH, BASE, CLIMB, HOLD, LEAD_IN, LEAD_OUT, MARK_KINDS, ROW_END, ROW_START
+from ..mission.plan import (
+    APPROACH,
+    BASE,
+    CLIMB,
+    HOLD,
+    LEAD_IN,
+    LEAD_OUT,
+    MARK_KINDS,
+    ROW_END,
+    ROW_START,
+    TERRAIN,
+)
 from .palette import is_hex_color
 
 LonLat = tuple[float, float]
@@ -72,7 +83,8 @@ class ExportWaypoint:
 def _route_order_error(route_name: str, waypoints: tuple[ExportWaypoint, ...]) -> str | None:
     """Why ``waypoints`` is not a flown tour, in words; ``None`` when it is.
 
-    A tour is: base, [climb], then for each row [lead_in] row_start row_end [lead_out] (the lead-in and
+    A tour is: base, [climb], then for each row [lead_in] row_start [terrain …] row_end [lead_out] (the
+    terrain marks follow the ground along a terrain-following row, issue 18; the lead-in and
     lead-out, when they name a row, name that row), then [hold], [approach], base.
     """
     kinds = [waypoint.kind for waypoint in waypoints]
@@ -97,12 +109,15 @@ def _route_order_error(route_name: str, waypoints: tuple[ExportWaypoint, ...]) -
     while index < len(inner):
         lead_in = inner[index] if inner[index].kind == LEAD_IN else None
         index += lead_in is not None
-        pair = inner[index:index + 2]
+        along = index + 1
+        while along < len(inner) and inner[along].kind == TERRAIN:
+            along += 1
+        pair = [inner[index], inner[along]] if along < len(inner) else []
         if (len(pair) < 2 or pair[0].kind != ROW_START or pair[1].kind != ROW_END
                 or pair[0].row_id != pair[1].row_id):
             return tr("The route of {name} must fly each row from its row_start straight to its "
                       "row_end.").format(name=route_name)
-        index += 2
+        index = along + 1
         lead_out = inner[index] if index < len(inner) and inner[index].kind == LEAD_OUT else None
         index += lead_out is not None
         for lead in (lead_in, lead_out):
@@ -185,6 +200,10 @@ class ExportMission:
     trigger_distance_m: float | None = None
     """Along-track photo spacing (front overlap); ``None`` when unknown."""
     cruise_speed_ms: float | None = None
+    home_amsl_m: float | None = None
+    """The launch point's ground elevation above sea level (from a DEM, issue 18): the writers then give
+    altitudes above sea level, each the height above the launch point plus this; ``None``: heights above
+    the launch point."""
 
     def __post_init__(self):
         _check_lon_lat(*self.base)
@@ -196,6 +215,9 @@ class ExportMission:
         if not _positive_or_none(self.trigger_distance_m):
             raise PlanningError(tr("The photo trigger distance must be more than 0 m, got {value}.").format(
                 value=self.trigger_distance_m), "FRONT_OVERLAP")
+        if self.home_amsl_m is not None and not isfinite(self.home_amsl_m):
+            raise PlanningError(tr("The launch point's elevation must be a number of metres, got {value}.")
+                                .format(value=self.home_amsl_m), "DEM")
         if not _positive_or_none(self.cruise_speed_ms):
             raise PlanningError(tr("The cruise speed must be more than 0 m/s, got {value}.").format(
                 value=self.cruise_speed_ms), "SPEED")

@@ -3,7 +3,8 @@
 It shares no code with :mod:`..flight`: the length is the sum of the chords, the time the flight model
 applied afresh to the line (a fixed-wing: horizontal length / v, its climb and descent flown along it;
 a multirotor: every straight run between two corners flown stop to stop, eq. 22, plus its vertical climb
-and descent, eq. 23), each turn's radius the circle through three consecutive vertices. Arcs are drawn
+and descent, eq. 23, and on a sloped chord the seconds its climb or descent rate adds, eq. 43), each turn's
+radius the circle through three consecutive vertices. Arcs are drawn
 as chords, which fall short of the arc by less than :data:`CHORD_TOLERANCE` of the length flown.
 """
 from __future__ import annotations
@@ -13,11 +14,14 @@ from math import hypot, sqrt
 
 from ..i18n import tr
 from ..iterate import pairwise
-from .plan import LEAD_IN, LEAD_OUT, ROW_END, ROW_START, UavRoute
+from .plan import LEAD_IN, LEAD_OUT, ROW_END, ROW_START, TERRAIN, UavRoute
 
 CHORD_TOLERANCE = 1e-4
 """Relative: a densified arc (a vertex every 2°) is shorter than the arc flown by < 5.1·10⁻⁵."""
 EXACT = 1e-6
+RADIUS_ROUNDING_M = 1e-5
+"""Absolute slack on a turn's radius: the circle through three vertices a few centimetres apart on a 1 m
+turn, at coordinates of 10⁶ m, is off by about 10⁻⁶ m."""
 SAME_POINT_M = 1e-6
 
 
@@ -60,10 +64,13 @@ def time_from_line(route: UavRoute) -> float:
     seconds = sum(_run_time(run, speed, acceleration) for run in _horizontal_runs(points))
     times = route.flown.times or (0.0,) * len(points)
     for (a, b), (t_a, t_b) in zip(pairwise(points), pairwise(times)):
-        if hypot(b[0] - a[0], b[1] - a[1]) > SAME_POINT_M:
+        rate = model.climb_rate_ms if b[2] > a[2] else model.descent_rate_ms
+        step = hypot(b[0] - a[0], b[1] - a[1])
+        if step > SAME_POINT_M:
+            if b[2] != a[2] and rate:
+                seconds += max(abs(b[2] - a[2]) / rate - step / speed, 0.0)
             continue
         if b[2] != a[2]:
-            rate = model.climb_rate_ms if b[2] > a[2] else model.descent_rate_ms
             seconds += abs(b[2] - a[2]) / rate if rate else 0.0
         else:
             seconds += t_b - t_a  # hovering for a landing slot
@@ -133,17 +140,18 @@ def _vertex_indices(route: UavRoute) -> list[int] | None:
 
 def _rows_straight(route: UavRoute, say: Callable[[str], None]) -> None:
     """Each row flown straight from its lead-in start to its lead-out end, with no vertex in between but
-    the row's two ends, and lead-ins of the model's length."""
+    the row's two ends and its terrain marks, and lead-ins of the model's length."""
     k, marks, lead = route.launch_order, route.flown.marks, route.uav.flight.lead_in_m
     indices = _vertex_indices(route)
     if indices is None:
         say(tr("UAV {k}: a waypoint of its mission is not on the line it flies.").format(k=k))
         return
-    expected = [LEAD_IN, ROW_START, ROW_END, LEAD_OUT] if lead > 0 else [ROW_START, ROW_END]
     before = 1 if lead > 0 else 0
     for i, mark in enumerate(marks):
         if mark.kind != ROW_START:
             continue
+        inner = next((j for j in range(i + 1, len(marks)) if marks[j].kind != TERRAIN), len(marks)) - i - 1
+        expected = [LEAD_IN] * before + [ROW_START] + [TERRAIN] * inner + [ROW_END] + [LEAD_OUT] * before
         first, last = i - before, i - before + len(expected) - 1
         run = [m.kind for m in marks[max(first, 0):last + 1]]
         span = route.flown.points[indices[first]:indices[last] + 1] if run == expected else ()
@@ -151,7 +159,7 @@ def _rows_straight(route: UavRoute, say: Callable[[str], None]) -> None:
             say(tr("UAV {k}: row {row} is not flown straight from its lead-in to its lead-out.").format(
                 k=k, row=mark.row_id))
         elif lead > 0 and any(abs(hypot(q[0] - p[0], q[1] - p[1]) - lead) > EXACT * max(lead, 1.0)
-                              for p, q in ((span[0], span[1]), (span[2], span[3]))):
+                              for p, q in ((span[0], span[1]), (span[-2], span[-1]))):
             say(tr("UAV {k}: a lead-in or lead-out of row {row} is not {lead:.1f} m long.").format(
                 k=k, row=mark.row_id, lead=lead))
 
@@ -169,7 +177,7 @@ def check_flown_route(route: UavRoute, say: Callable[[str], None]) -> None:
     if abs(seconds - route.flight_time_s) > tolerance * max(route.flight_time_s, 1.0):
         say(tr("UAV {k}: flight time is {reported:.3f} s, its line takes {measured:.3f} s.").format(
             k=k, reported=route.flight_time_s, measured=seconds))
-    if model.turns_on_arcs and tightest_turn(points) < model.turn_radius_m * (1 - EXACT):
+    if model.turns_on_arcs and tightest_turn(points) < model.turn_radius_m * (1 - EXACT) - RADIUS_ROUNDING_M:
         say(tr("UAV {k} turns on a radius of {radius:.1f} m, tighter than its {limit:.1f} m.").format(
             k=k, radius=tightest_turn(points), limit=model.turn_radius_m))
     etas = [mark.eta_s for mark in route.flown.marks]

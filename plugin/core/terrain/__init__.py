@@ -17,8 +17,8 @@ elevation. Equations, numbered after the flight model's (eq. 28):
 - eq. 43, a multirotor's row over terrain: each piece of Δs metres and Δz of height takes
   max(Δs / v, |Δz| / w) — the pass time of eq. 22 plus Σ max(0, |Δz| / w − Δs / v);
 - eq. 44, the clearance (:mod:`.clearance`): at every point of every flown line, sampled at most
-  ``TERRAIN_SPACING`` apart, z + g_b − g ≥ min(C, z), C = ``MIN_CLEARANCE`` (on the climb-out and the
-  approach, where z < C, the ground must not rise above the base);
+  ``TERRAIN_SPACING`` apart, z + g_b − g ≥ C, C = ``MIN_CLEARANCE``; on the take-off climb and the landing
+  descent, which start and end on the ground, z + g_b − g ≥ 0;
 - eq. 45, the footprint the rows are laid out for (:mod:`.layout`): the least height above the highest
   ground under any row's footprint, H_min = min over the rows (z − max g across the footprint); rows and
   trigger distance come from L(H_min) (eq. 1), so the side and front overlaps hold everywhere.

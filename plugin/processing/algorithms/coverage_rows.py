@@ -6,6 +6,7 @@ from qgis.core import (
     QgsFeature,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterPoint,
 )
 
 from ...core.i18n import tr, tr_noop
@@ -21,6 +22,7 @@ from ..row_parameters import (
     photo_outputs,
     row_attributes,
 )
+from ..terrain_parameters import add_terrain_parameters
 
 
 class CoverageRowsAlgorithm(UavAlgorithm):
@@ -49,6 +51,12 @@ class CoverageRowsAlgorithm(UavAlgorithm):
 
     def initAlgorithm(self, config=None):
         add_row_parameters(self)
+        add_terrain_parameters(self)
+        self.add(QgsProcessingParameterPoint("BASE", tr("Launch point (base)"), optional=True),
+                 tr("Optional, with a DEM in TERRAIN_MODE flat: where the UAVs take off, since ALTITUDE is "
+                    "then measured from the ground there, and the rows are spaced for the highest ground "
+                    "under them. Not needed otherwise (the plan's own base is set in 'Plan multi-UAV "
+                    "coverage mission')."), advanced=True)
         self.add(QgsProcessingParameterFeatureSink("OUTPUT", tr("Coverage rows"), SOURCE_LINE),
                  tr("Where to save the rows: one line per row, in the layer's CRS, with its number, its two "
                     "ends (node_a, node_b), the sweep line it lies on, its length in metres, the row spacing "

@@ -51,6 +51,7 @@ from ..separation_parameters import (
     report_layers,
     separation_rules,
 )
+from ..terrain_parameters import add_terrain_parameters, check_terrain, with_altitude_reference
 
 
 class PlanMissionAlgorithm(UavAlgorithm):
@@ -99,6 +100,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         add_fleet_parameters(self)
         add_flight_parameters(self)
         add_separation_parameters(self)
+        add_terrain_parameters(self)  # issue 18: DEM, TERRAIN_MODE, TERRAIN_SPACING, MIN_CLEARANCE
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
                  tr("Where to save the routes: one 3-D line per launched UAV, the path it flies from "
                     "take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base), "
@@ -200,12 +202,13 @@ class PlanMissionAlgorithm(UavAlgorithm):
             rows=len(rows), uavs=fleet.size))
         plan = engine.planner.plan_mission(rows, base, fleet, options, FeedbackProgress(feedback, 5.0, 95.0),
                                            separation=rules)
+        check_terrain(feedback, area_rows, plan)  # issue 18: every flown line against MIN_CLEARANCE (eq. 44)
         # The KML first: write_kml leaves no file when it fails, so a failure there leaves nothing written.
         kml_path = self.parameterAsFileOutput(parameters, "OUTPUT_KML", context)
         if kml_path:
-            write_kml(engine.export_plan.mission_from_plan(
+            write_kml(with_altitude_reference(engine.export_plan.mission_from_plan(
                 plan, frame.point_to_wgs84, settings.altitude_m, area_rows.source_name,
-                area_rows.area_local, area_rows.photo_spacing), kml_path)
+                area_rows.area_local, area_rows.photo_spacing), area_rows), kml_path)
         outputs = write_plan_layers(self, parameters, context, area_rows, plan)
         outputs.update(write_schedule(self, parameters, context, plan))
         outputs.update(write_conflicts(self, parameters, context, area_rows, plan))
