@@ -94,7 +94,8 @@ def test_parameter_help_is_written_for_the_pilot_without_the_papers_notation(pro
         assert not PAPER_NOTATION.search(param.help()), (name, param.name(), param.help())
 
 
-UNITS = {"TERRAIN_SPACING": "metres", "MIN_CLEARANCE": "metres", "SENSOR_WIDTH": "millimetres", "FOCAL_LENGTH": "millimetres", "SENSOR_HEIGHT": "millimetres",
+UNITS = {"TERRAIN_SPACING": "metres", "MIN_CLEARANCE": "metres",
+         "SENSOR_WIDTH": "millimetres", "FOCAL_LENGTH": "millimetres", "SENSOR_HEIGHT": "millimetres",
          "ALTITUDE": "metres", "SIDE_OVERLAP": "percent", "FRONT_OVERLAP": "percent",
          "SWEEP_ANGLE": "degrees", "IMAGE_WIDTH": "pixels", "SETUP_TIME": "Minutes",
          "MAX_FLIGHT_TIME": "Minutes", "SPEED": "metres per second", "TIME_LIMIT": "Seconds",

@@ -68,13 +68,14 @@ def area():
 BASE = f"{X0 - 100},{Y0 - 100} [{CRS}]"
 MULTIROTOR = {"VEHICLE_TYPE": 1, "SPEED": 12, "MAX_UAVS": 2, "OPERATORS": 2, "SETUP_TIME": 2,
               "MAX_FLIGHT_TIME": 40, "TIME_LIMIT": 10}
-FIXED_WING = {"VEHICLE_TYPE": 0, "SPEED": 15, "TURN_RADIUS": 40, "MAX_UAVS": 2, "OPERATORS": 2, "SETUP_TIME": 2,
-              "MAX_FLIGHT_TIME": 40, "TIME_LIMIT": 10}
+FIXED_WING = {"VEHICLE_TYPE": 0, "SPEED": 15, "TURN_RADIUS": 40, "MAX_UAVS": 2, "OPERATORS": 2,
+              "SETUP_TIME": 2, "MAX_FLIGHT_TIME": 40, "TIME_LIMIT": 10}
 
 
 def plan(out, dem, mode, fleet, **extra):
     params = {"INPUT": area(), "BASE": BASE, **PAPER_CAMERA, "ALTITUDE": ALTITUDE, "SENSOR_HEIGHT": 4.55,
-              "SWEEP_ANGLE": 0, "SEPARATION_MODE": 0, **fleet, "DEM": dem, "TERRAIN_MODE": mode, "TERRAIN_SPACING": SPACING,
+              "SWEEP_ANGLE": 0, "SEPARATION_MODE": 0, **fleet, "DEM": dem, "TERRAIN_MODE": mode,
+              "TERRAIN_SPACING": SPACING,
               "OUTPUT_ROUTES": str(out / "routes.gpkg"), "OUTPUT_WAYPOINTS": str(out / "waypoints.gpkg"),
               "OUTPUT_ROWS": str(out / "rows.gpkg"), "OUTPUT_KML": str(out / "plan.kml"), **extra}
     result = processing.run("uavcoverage:planmission", params)
@@ -94,7 +95,8 @@ def rows_flown(routes, waypoints):
         starts = [m for m in points if m["kind"] == "row_start"]
         ends = [m for m in points if m["kind"] == "row_end"]
         yield line, [((a.geometry().constGet().x(), a.geometry().constGet().y()),
-                      (b.geometry().constGet().x(), b.geometry().constGet().y())) for a, b in zip(starts, ends)]
+                      (b.geometry().constGet().x(), b.geometry().constGet().y()))
+                     for a, b in zip(starts, ends)]
 
 
 def heights_along(line, a, b, step=5.0):
@@ -187,7 +189,7 @@ def test_one_altitude_per_row_is_altitude_above_the_highest_ground_under_its_foo
     assert spacing <= width * (1 - PAPER_CAMERA["SIDE_OVERLAP"] / 100) + 1e-9
     for line, rows in rows_flown(routes, waypoints):
         for a, b in rows:
-            xy, z = heights_along(line, a, b)
+            _, z = heights_along(line, a, b)
             assert np.ptp(z) == pytest.approx(0.0, abs=1e-6)  # level
             across = np.linspace(-width / 2, width / 2, 41)
             ys = np.linspace(a[1], b[1], 121)
@@ -198,7 +200,7 @@ def test_one_altitude_per_row_is_altitude_above_the_highest_ground_under_its_foo
 
 
 def test_flat_mode_spaces_the_rows_for_the_least_height_above_the_ground(hill_dem):
-    out, dem = hill_dem
+    _, dem = hill_dem
     params = {"INPUT": area(), "BASE": BASE, **PAPER_CAMERA, "ALTITUDE": 120, "SWEEP_ANGLE": 0, "DEM": dem,
               "TERRAIN_MODE": 0, "OUTPUT": "memory:"}
     plain = processing.run("uavcoverage:coveragerows", {**params, "DEM": None})
@@ -215,7 +217,7 @@ def test_flat_mode_spaces_the_rows_for_the_least_height_above_the_ground(hill_de
 
 def test_flat_mode_too_low_over_the_hill_names_min_clearance(hill_dem):
     out, dem = hill_dem
-    with pytest.raises(QgsProcessingException, match="MIN_CLEARANCE.*ALTITUDE|ALTITUDE.*MIN_CLEARANCE"):
+    with pytest.raises(QgsProcessingException, match=r"MIN_CLEARANCE.*ALTITUDE|ALTITUDE.*MIN_CLEARANCE"):
         plan(out, dem, 0, MULTIROTOR)  # 60 m above the base, 20 m above the hill's top
 
 

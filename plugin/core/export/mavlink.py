@@ -7,14 +7,13 @@ from __future__ import annotations
 
 import os
 
-from .qgc_plan import ARDUPILOT, NAV_WAYPOINT, MissionItem, mission_items
+from .qgc_plan import ARDUPILOT, NAV_WAYPOINT, MissionItem, above_sea_level, mission_items, navigation_frame
 from .records import ExportMission, ExportRoute, write_atomically
 
 HEADER = "QGC WPL 110"
 FRAME_GLOBAL = 0
-"""Frame of the home item (absolute) and of DO commands, which carry no position, so no frame applies."""
-FRAME_GLOBAL_RELATIVE_ALT = 3
-"""Frame of the positioned items: altitude above home."""
+"""Frame of the home item (absolute) and of DO commands, which carry no position, so no frame applies; of
+the positioned items too with a DEM (altitudes above sea level)."""
 
 
 def _line(index: int, current: bool, frame: int, command: int, params: tuple[float | None, ...]) -> str:
@@ -23,16 +22,18 @@ def _line(index: int, current: bool, frame: int, command: int, params: tuple[flo
     return f"{index}\t{int(current)}\t{frame}\t{command}\t{values}\t1"
 
 
-def _item_line(index: int, item: MissionItem) -> str:
-    frame = FRAME_GLOBAL_RELATIVE_ALT if item.navigation else FRAME_GLOBAL
-    return _line(index, False, frame, item.command, item.params)
+def _item_line(index: int, item: MissionItem, home_amsl_m: float | None = None) -> str:
+    frame = navigation_frame(home_amsl_m) if item.navigation else FRAME_GLOBAL
+    return _line(index, False, frame, item.command, above_sea_level(item, home_amsl_m).params)
 
 
 def build_waypoints(mission: ExportMission, route: ExportRoute, autopilot: str = ARDUPILOT) -> str:
-    """The ``.waypoints`` text: header, home (item 0: the base at 0 m, current), then the mission items."""
+    """The ``.waypoints`` text: header, home (item 0: the base at 0 m, or at its elevation above sea level
+    with a DEM, current), then the mission items."""
     base_lon, base_lat = mission.base
-    home = _line(0, True, FRAME_GLOBAL, NAV_WAYPOINT, (0.0, 0.0, 0.0, 0.0, base_lat, base_lon, 0.0))
-    items = [_item_line(index, item)
+    lift = mission.home_amsl_m
+    home = _line(0, True, FRAME_GLOBAL, NAV_WAYPOINT, (0.0, 0.0, 0.0, 0.0, base_lat, base_lon, lift or 0.0))
+    items = [_item_line(index, item, lift)
              for index, item in enumerate(mission_items(mission, route, autopilot), start=1)]
     return "\n".join([HEADER, home, *items]) + "\n"
 
@@ -41,7 +42,8 @@ def write_mavlink_waypoints(mission: ExportMission, route: ExportRoute, path: st
                             autopilot: str = ARDUPILOT) -> None:
     """Write ``route`` as a ``QGC WPL 110`` file with 8 decimals on every number, for ``autopilot``.
 
-    Positioned items use frame 3 (altitude relative to home), DO commands (speed, camera trigger, and
+    Positioned items use frame 3 (altitude relative to home), or frame 0 (above sea level) when the mission
+    carries the launch point's elevation (a DEM), DO commands (speed, camera trigger, and
     ArduPilot's DO_LAND_START) frame 0,
     the home item frame 0 at 0 m. As in the ``.plan``, the camera items are left out when the trigger
     distance is unknown. The file appears only once complete.

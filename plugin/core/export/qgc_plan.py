@@ -18,8 +18,11 @@ This is the shape QGroundControl's own fixed-wing landing pattern writes when it
 waypoint (``LandingComplexItem::appendMissionItems``: DO_LAND_START, the final-approach waypoint, NAV_LAND),
 so QGroundControl shows it as its landing pattern. Rows are written as single waypoints, never as a survey
 ``ComplexItem``, so QGroundControl does not regenerate its own grid over the planned rows. Altitudes are
-relative to the launch point (frame 3). The plan's one rally point is the UAV's own waiting place and
-altitude (:func:`rally_point`).
+relative to the launch point (frame 3), or, when the mission carries the launch point's elevation from a
+DEM (issue 18, :attr:`.records.ExportMission.home_amsl_m`), above mean sea level (MAV_FRAME_GLOBAL, 0, and
+QGroundControl's altitude mode AMSL), which ArduPilot and PX4 both fly. A terrain-following row's
+``terrain`` marks are plain waypoints between its start and its end, camera on. The plan's one rally point
+is the UAV's own waiting place and altitude above the launch point (:func:`rally_point`).
 """
 from __future__ import annotations
 
@@ -54,6 +57,8 @@ FRAME_MISSION = 2
 """MAV_FRAME_MISSION: the frame QGroundControl gives commands without a position (DO commands)."""
 FRAME_GLOBAL_RELATIVE_ALT = 3
 """MAV_FRAME_GLOBAL_RELATIVE_ALT: latitude, longitude, altitude above the home position."""
+FRAME_GLOBAL = 0
+"""MAV_FRAME_GLOBAL: latitude, longitude, altitude above mean sea level (with a DEM)."""
 
 ARDUPILOT = "ardupilot"
 PX4 = "px4"
@@ -66,6 +71,8 @@ VEHICLE_TYPE = {FIXED_WING: 1, "multirotor": 2}
 type QGroundControl gives a generic multirotor; the mission items are the same for 4, 6 or 8 rotors)."""
 QGC_ALTITUDE_RELATIVE = 1
 """QGroundControl's altitude mode "relative to launch" for the whole plan and for each positioned item."""
+QGC_ALTITUDE_AMSL = 2
+"""QGroundControl's altitude mode "AMSL" (its AltitudeModeAbsolute, MAV_FRAME_GLOBAL): with a DEM."""
 TAKEOFF_PITCH_DEG = 15.0
 """Param 1 of a fixed-wing take-off: minimum climb pitch (ArduPlane) ; QGroundControl's own default."""
 GROUND_STATION = "UAV Coverage Planner"
@@ -119,6 +126,21 @@ def _change_speed(route: ExportRoute, speed_ms: float) -> MissionItem:
                        navigation=False)
 
 
+def takeoff_altitude(mission: ExportMission, route: ExportRoute) -> float:
+    """The height above the launch point the take-off climbs to: the climb mark's (a fixed wing), else the
+    top of the flown line's vertical climb over the base (a multirotor, which may climb on to its first
+    row's height there, over terrain), else the route's highest waypoint."""
+    climb = route.marks(CLIMB)
+    if climb:
+        return climb[0].alt_m
+    top = 0.0
+    for lon, lat, alt in route.path[1:]:
+        if abs(lon - mission.base[0]) > 1e-9 or abs(lat - mission.base[1]) > 1e-9:
+            break
+        top = max(top, alt)
+    return top if top > 0 else route.altitude_m
+
+
 def _takeoff(mission: ExportMission, route: ExportRoute, autopilot: str) -> list[MissionItem]:
     """The take-off, and for an ArduPilot fixed-wing the waypoint that ends the planned climb.
 
@@ -133,7 +155,7 @@ def _takeoff(mission: ExportMission, route: ExportRoute, autopilot: str) -> list
       planes only and is 0, the yaw is left unchanged (NaN), as QGroundControl writes it.
     """
     base_lon, base_lat = mission.base
-    altitude = route.altitude_m
+    altitude = takeoff_altitude(mission, route)
     if route.vehicle_type != FIXED_WING:
         return [MissionItem(NAV_TAKEOFF, (0.0, 0.0, 0.0, None, base_lat, base_lon, altitude),
                             navigation=True)]
@@ -227,19 +249,35 @@ def cruise_speed(mission: ExportMission, route: ExportRoute) -> float:
     return route.length_m / (route.flight_min * 60)
 
 
-def _plan_item(item: MissionItem, jump_id: int) -> dict:
+def above_sea_level(item: MissionItem, home_amsl_m: float | None) -> MissionItem:
+    """``item`` with its altitude above mean sea level (the relative one plus the launch point's elevation)
+    when ``home_amsl_m`` is given and it has a position; as it is otherwise."""
+    if home_amsl_m is None or not item.positioned:
+        return item
+    params = item.params
+    return MissionItem(item.command, (*params[:6], float(params[6] or 0.0) + home_amsl_m), item.navigation)
+
+
+def navigation_frame(home_amsl_m: float | None) -> int:
+    """The frame of positioned items: above sea level (0) with the launch point's elevation, else relative
+    to home (3)."""
+    return FRAME_GLOBAL_RELATIVE_ALT if home_amsl_m is None else FRAME_GLOBAL
+
+
+def _plan_item(item: MissionItem, jump_id: int, home_amsl_m: float | None = None) -> dict:
+    item = above_sea_level(item, home_amsl_m)
     entry = {
         "type": "SimpleItem",
         "autoContinue": True,
         "command": item.command,
         "doJumpId": jump_id,
-        "frame": FRAME_GLOBAL_RELATIVE_ALT if item.navigation else FRAME_MISSION,
+        "frame": navigation_frame(home_amsl_m) if item.navigation else FRAME_MISSION,
         "params": list(item.params),
     }
     if item.positioned:
         entry["AMSLAltAboveTerrain"] = None
         entry["Altitude"] = item.params[6]
-        entry["AltitudeMode"] = QGC_ALTITUDE_RELATIVE
+        entry["AltitudeMode"] = QGC_ALTITUDE_RELATIVE if home_amsl_m is None else QGC_ALTITUDE_AMSL
     return entry
 
 
@@ -262,6 +300,7 @@ def build_plan(mission: ExportMission, route: ExportRoute, autopilot: str = ARDU
     speed = cruise_speed(mission, route)
     base_lon, base_lat = mission.base
     items = mission_items(mission, route, autopilot)
+    home = mission.home_amsl_m
     return {
         "fileType": "Plan",
         "version": 1,
@@ -274,9 +313,9 @@ def build_plan(mission: ExportMission, route: ExportRoute, autopilot: str = ARDU
             "vehicleType": VEHICLE_TYPE[route.vehicle_type],
             "cruiseSpeed": speed,
             "hoverSpeed": speed,
-            "globalPlanAltitudeMode": QGC_ALTITUDE_RELATIVE,
-            "plannedHomePosition": [base_lat, base_lon, 0.0],
-            "items": [_plan_item(item, jump_id) for jump_id, item in enumerate(items, start=1)],
+            "globalPlanAltitudeMode": QGC_ALTITUDE_RELATIVE if home is None else QGC_ALTITUDE_AMSL,
+            "plannedHomePosition": [base_lat, base_lon, home or 0.0],
+            "items": [_plan_item(item, jump_id, home) for jump_id, item in enumerate(items, start=1)],
         },
     }
 
