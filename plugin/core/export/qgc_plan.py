@@ -129,7 +129,8 @@ def _change_speed(route: ExportRoute, speed_ms: float) -> MissionItem:
 def takeoff_altitude(mission: ExportMission, route: ExportRoute) -> float:
     """The height above the launch point the take-off climbs to: the climb mark's (a fixed wing), else the
     top of the flown line's vertical climb over the base (a multirotor, which may climb on to its first
-    row's height there, over terrain), else the route's highest waypoint."""
+    row's height there, over terrain), never above the route's highest waypoint (a line whose heights are
+    not above the launch point is not trusted further), else that highest waypoint."""
     climb = route.marks(CLIMB)
     if climb:
         return climb[0].alt_m
@@ -138,7 +139,7 @@ def takeoff_altitude(mission: ExportMission, route: ExportRoute) -> float:
         if abs(lon - mission.base[0]) > 1e-9 or abs(lat - mission.base[1]) > 1e-9:
             break
         top = max(top, alt)
-    return top if top > 0 else route.altitude_m
+    return min(top, route.altitude_m) if top > 0 else route.altitude_m
 
 
 def _takeoff(mission: ExportMission, route: ExportRoute, autopilot: str) -> list[MissionItem]:
