@@ -1,21 +1,26 @@
-"""From the solver's tours to the :class:`MissionPlan` a crew flies: routes, ETAs, lines, and the spacing
-in time that keeps the UAVs apart (issue 16).
+"""From the solver's tours to the :class:`MissionPlan` a crew flies: routes, ETAs, lines, the crew's tasks,
+and the spacing in time that keeps the UAVs apart (issue 16).
 
-The optimiser prices the take-off spacing exactly (eq. 26, in the setup delays it is given). Landings and
-the space-time conflicts are a post-step on the built routes, whose cost the plan shows:
+Each *flight* is one sortie of one UAV slot, keyed (slot, sortie); a plan of the paper flies sortie 1 of each
+launched slot. Its take-off comes from the crew's timeline (:func:`.sorties.schedule.timeline`: the setups,
+swaps and charges served in the task list's order; with one sortie per UAV and the slots in order this is
+d_k of eq. 26 exactly). UAVs are numbered 1 … m by their first take-off.
+
+The optimiser prices the take-off spacing exactly (eq. 26, and eq. 32 for sorties). Landings and the
+space-time conflicts are a post-step on the built routes, whose cost the plan shows:
 
 1. **Landing slots**: in the order they arrive, each UAV lands at least ``landing_interval_s`` after the one
    before; one that arrives sooner holds at its hold point (the start of its approach, at its own altitude)
    for the difference — a fixed wing whole turns of its turn circle, a multirotor hovering. The hold counts in
-   its flight time and its battery.
-2. **Conflicts** (:mod:`.mission.separation`) left after that: the later-launched UAV of the first conflict
-   takes off later by the conflict's length (and every later UAV keeps the launch interval after it), then
-   the slots and the check are done again, up to :data:`MAX_ROUNDS` times.
+   its flight time and its battery, and, when a sortie follows, delays the swap after it: the timeline is
+   recomputed until the holds no longer change.
+2. **Conflicts** (:mod:`.mission.separation`) left after that: the flight of the first conflict that takes
+   off later takes off later by the conflict's length (and every later take-off keeps the launch interval
+   after it), then the slots and the check are done again, up to :data:`MAX_ROUNDS` times.
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from math import ceil, pi
 
 import numpy as np
@@ -27,9 +32,22 @@ from .geometry.rows import Point, Row
 from .i18n import tr
 from .iterate import pairwise
 from .mission.fleet import Fleet
-from .mission.plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
+from .mission.plan import (
+    BASE,
+    ROW_END,
+    ROW_START,
+    SETUP,
+    SWAP,
+    TASK_KINDS,
+    MissionPlan,
+    RowVisit,
+    Task,
+    UavRoute,
+    Waypoint,
+)
 from .mission.separation import SeparationReport, SeparationRules, separation_report
 from .routing.graph import end_node, path_time, position_of
+from .sorties.schedule import FlightKey, Timeline, timeline
 
 MAX_ROUNDS = 50
 SLOT_MARGIN_S = 1e-6
@@ -44,14 +62,19 @@ class Spacing:
 
 
 class PlanBuilder:
-    """Builds routes for fixed tours (slot → nodes), with a take-off time and a hold per route."""
+    """Builds routes for fixed tours ((slot, sortie) → nodes) served in the crew's task list ``order``, with
+    a hold per flight and take-offs held back where a conflict asks."""
 
     def __init__(self, rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,
-                 tours: dict[int, tuple[int, ...]]):
+                 tours: dict[FlightKey, tuple[int, ...]], order: list[FlightKey]):
         self.rows, self.base, self.fleet, self.times = rows, base, fleet, times
-        self.slots = sorted(tours)
-        self.tours = tours
+        self.tours, self.order = tours, order
         self.legs: dict[tuple, LegModel] = {}
+        first = self.timeline(dict.fromkeys(order, 0.0), {})
+        starts = sorted({slot for slot, _ in order},
+                        key=lambda slot: (first.takeoffs[(slot, 1)], order.index((slot, 1))))
+        self.numbers = {slot: number for number, slot in enumerate(starts, start=1)}
+        """UAV numbers (launch order) by first take-off."""
 
     def leg_model(self, slot: int) -> LegModel:
         uav = self.fleet.uavs[slot]
@@ -60,10 +83,21 @@ class PlanBuilder:
             self.legs[key] = LegModel(self.base, self.rows, uav)
         return self.legs[key]
 
-    def route(self, launch_order: int, slot: int, launch_s: float, hold_s: float) -> UavRoute:
-        tour, uav, fleet = self.tours[slot], self.fleet.uavs[slot], self.fleet
+    def flight_s(self, key: FlightKey) -> float:
+        return path_time(self.times[key[0]], self.tours[key])
+
+    def timeline(self, holds: dict[FlightKey, float], not_before: dict[FlightKey, float]) -> Timeline:
+        flights: dict[int, list[float]] = {}
+        for slot, sortie in sorted(self.tours):
+            flights.setdefault(slot, []).append(self.flight_s((slot, sortie)) + holds[(slot, sortie)])
+        return timeline(self.fleet, flights, self.order, not_before)
+
+    def route(self, key: FlightKey, line: Timeline, hold_s: float) -> UavRoute:
+        slot, sortie = key
+        tour, uav = self.tours[key], self.fleet.uavs[slot]
         legs = [float(self.times[slot, a, b]) for a, b in pairwise(tour)]
         legs[-1] += hold_s
+        launch_s = line.takeoffs[key]
         etas = launch_s + np.concatenate(([0.0], np.cumsum(legs)))
         waypoints = [Waypoint(BASE, self.base, None, float(etas[0]))]
         visits = []
@@ -77,69 +111,88 @@ class PlanBuilder:
             visits.append(RowVisit(row.row_id, reversed_))
         waypoints.append(Waypoint(BASE, self.base, None, float(etas[-1])))
         flown, length = flown_path(self.leg_model(slot), tour, etas, hold_s)
+        task = next(task for task in line.tasks
+                    if (task.uav, task.sortie) == key and task.kind in (SETUP, SWAP))
         return UavRoute(
-            launch_order=launch_order, uav=uav, operator=(launch_order - 1) % fleet.operators + 1,
-            setup_start_s=fleet.setup_time_s * (ceil(launch_order / fleet.operators) - 1),
-            setup_delay_s=launch_s, flight_time_s=path_time(self.times[slot], tour) + hold_s, length_m=length,
-            rows=tuple(visits), waypoints=tuple(waypoints), flown=flown, hold_s=hold_s)
+            launch_order=self.numbers[slot], uav=uav, operator=task.operator or 0, setup_start_s=task.start_s,
+            setup_delay_s=launch_s, flight_time_s=self.flight_s(key) + hold_s, length_m=length,
+            rows=tuple(visits), waypoints=tuple(waypoints), flown=flown, hold_s=hold_s, sortie=sortie)
 
-    def routes(self, launches: Sequence[float], holds: Sequence[float]) -> tuple[UavRoute, ...]:
-        return tuple(self.route(order, slot, launches[order - 1], holds[order - 1])
-                     for order, slot in enumerate(self.slots, start=1))
+    def routes(self, line: Timeline, holds: dict[FlightKey, float]) -> tuple[UavRoute, ...]:
+        keys = sorted(self.tours, key=lambda key: (self.numbers[key[0]], key[1]))
+        return tuple(self.route(key, line, holds[key]) for key in keys)
 
-    def hold_for(self, order: int, wait_s: float) -> float:
+    def tasks(self, line: Timeline) -> tuple[Task, ...]:
+        """The crew's schedule with the UAVs by number, in time order."""
+        tasks = [replace(task, uav=self.numbers[task.uav]) for task in line.tasks]
+        return tuple(sorted(tasks, key=lambda task: (task.start_s, TASK_KINDS.index(task.kind), task.uav,
+                                                     task.sortie)))
+
+    def hold_for(self, key: FlightKey, wait_s: float) -> float:
         """The hold that covers ``wait_s``: a fixed wing's whole turns of its circle, else the wait itself."""
-        slot = self.slots[order - 1]
-        uav = self.fleet.uavs[slot]
+        uav = self.fleet.uavs[key[0]]
         if uav.flight.turns_on_arcs:
             turn_s = 2 * pi * uav.flight.turn_radius_m / uav.speed_ms
             return ceil(wait_s / turn_s - 1e-9) * turn_s
         return wait_s
 
+    def key_of(self, number: int, sortie: int) -> FlightKey:
+        slot = next(slot for slot, n in self.numbers.items() if n == number)
+        return slot, sortie
 
-def _slotted_holds(builder: PlanBuilder, launches: list[float], holds: list[float],
+
+def _slotted_holds(builder: PlanBuilder, line: Timeline, holds: dict[FlightKey, float],
                    interval_s: float) -> bool:
     """Raise the holds so that landings, in arrival order, are ``interval_s`` apart; True if any changed."""
-    routes = builder.routes(launches, [0.0] * len(launches))
-    order = sorted(range(len(routes)), key=lambda i: (routes[i].land_s, i))
+    arrivals = {key: line.landings[key] - holds[key] for key in holds}
+    order = sorted(arrivals, key=lambda key: (arrivals[key], builder.numbers[key[0]], key[1]))
     changed, previous = False, None
-    for index in order:
-        land = routes[index].land_s + holds[index]
+    for key in order:
+        land = arrivals[key] + holds[key]
         if previous is not None and land < previous + interval_s - SLOT_MARGIN_S:
-            needed = builder.hold_for(index + 1, previous + interval_s - routes[index].land_s)
-            if needed > holds[index] + SLOT_MARGIN_S:
-                holds[index], changed = needed, True
-            land = routes[index].land_s + holds[index]
+            needed = builder.hold_for(key, previous + interval_s - arrivals[key])
+            if needed > holds[key] + SLOT_MARGIN_S:
+                holds[key], changed = needed, True
+            land = arrivals[key] + holds[key]
         previous = land
     return changed
 
 
-def _respace_launches(launches: list[float], interval_s: float) -> None:
-    for index in range(1, len(launches)):
-        launches[index] = max(launches[index], launches[index - 1] + interval_s)
+def _slotted(builder: PlanBuilder, holds: dict[FlightKey, float], not_before: dict[FlightKey, float],
+             interval_s: float) -> Timeline:
+    """The timeline once every landing has its slot (holds only grow; a hold may delay a later sortie)."""
+    for _ in range(MAX_ROUNDS):
+        line = builder.timeline(holds, not_before)
+        if not _slotted_holds(builder, line, holds, interval_s):
+            return line
+    raise PlanningError(tr("The landings could not be spaced {interval:g} s apart within {rounds} "
+                           "re-timings: lower LANDING_INTERVAL.").format(
+        interval=interval_s, rounds=MAX_ROUNDS), "LANDING_INTERVAL")
 
 
 def spaced_routes(builder: PlanBuilder,
-                  rules: SeparationRules | None) -> tuple[tuple[UavRoute, ...], Spacing]:
-    """The routes with their landing slots and take-off delays (module docstring), and what it cost."""
-    fleet = builder.fleet
-    launches = [fleet.setup_delay(order) for order in range(1, len(builder.slots) + 1)]
-    holds = [0.0] * len(launches)
-    unspaced = builder.routes(launches, holds)
+                  rules: SeparationRules | None) -> tuple[tuple[UavRoute, ...], Spacing, Timeline]:
+    """The routes with their landing slots and take-off delays (module docstring), what it cost, and the
+    crew's timeline."""
+    holds = dict.fromkeys(builder.order, 0.0)
+    not_before: dict[FlightKey, float] = {}
+    line = builder.timeline(holds, not_before)
+    unspaced = builder.routes(line, holds)
     start = max(route.land_s for route in unspaced)
     if rules is None:
-        return unspaced, Spacing(start, None)
+        return unspaced, Spacing(start, None), line
     for _ in range(MAX_ROUNDS):
-        _slotted_holds(builder, launches, holds, rules.landing_interval_s)
-        routes = builder.routes(launches, holds)
+        line = _slotted(builder, holds, not_before, rules.landing_interval_s)
+        routes = builder.routes(line, holds)
         report = separation_report(routes, rules.separation_m, rules.altitude_step_m)
         if report.safe or not rules.resolve:
             break
         conflict = report.conflicts[0]
-        later = max(conflict.uav_a, conflict.uav_b) - 1
-        launches[later] += max(conflict.end_s - conflict.start_s, 1.0)
-        holds = [0.0] * len(launches)
-        _respace_launches(launches, fleet.launch_interval_s)
+        later = max((builder.key_of(conflict.uav_a, conflict.sortie_a),
+                     builder.key_of(conflict.uav_b, conflict.sortie_b)),
+                    key=lambda key: (line.takeoffs[key], builder.numbers[key[0]]))
+        not_before[later] = line.takeoffs[later] + max(conflict.end_s - conflict.start_s, 1.0)
+        holds = dict.fromkeys(builder.order, 0.0)
     else:
         raise PlanningError(tr("The UAVs could not be kept {distance:g} m apart within {rounds} re-timings: "
                                "raise ALTITUDE_STEP, lower SEPARATION or fly fewer UAVs (MAX_UAVS).").format(
@@ -152,14 +205,27 @@ def spaced_routes(builder: PlanBuilder,
                                    "more UAVs.").format(
                 k=route.launch_order, hold=route.hold_s, flight=route.flight_time_s / 60,
                 battery=route.uav.usable_flight_s / 60), "LANDING_INTERVAL")
-    return routes, Spacing(start, report)
+    return routes, Spacing(start, report), line
+
+
+def build_sortie_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,
+                      tours: dict[FlightKey, tuple[int, ...]], order: list[FlightKey], status: str,
+                      lower_bound_s: float | None,
+                      rules: SeparationRules | None = None) -> tuple[MissionPlan, dict[int, int]]:
+    """The plan of the flights ``tours`` served in ``order`` (one route per sortie, UAVs numbered by first
+    take-off, spaced by ``rules``) and each UAV number's slot in the fleet."""
+    builder = PlanBuilder(rows, base, fleet, times, tours, order)
+    routes, spacing, line = spaced_routes(builder, rules)
+    mission = max(route.land_s for route in routes)
+    plan = MissionPlan(base, routes, status, None if lower_bound_s is None else min(lower_bound_s, mission),
+                       spacing.report, spacing.unspaced_mission_s, builder.tasks(line))
+    return plan, {number: slot for slot, number in builder.numbers.items()}
 
 
 def build_plan(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,
                tours: dict[int, tuple[int, ...]], status: str, lower_bound_s: float | None,
                rules: SeparationRules | None = None) -> MissionPlan:
-    """Routes for the launched slots (ascending), numbered 1 … m in launch order, spaced by ``rules``."""
-    routes, spacing = spaced_routes(PlanBuilder(rows, base, fleet, times, tours), rules)
-    mission = max(route.land_s for route in routes)
-    return MissionPlan(base, routes, status, None if lower_bound_s is None else min(lower_bound_s, mission),
-                       spacing.report, spacing.unspaced_mission_s)
+    """The paper's plan: one sortie per launched slot (ascending), set up in slot order (eqs. 7, 26)."""
+    flights = {(slot, 1): tour for slot, tour in tours.items()}
+    return build_sortie_plan(rows, base, fleet, times, flights, [(slot, 1) for slot in sorted(tours)], status,
+                             lower_bound_s, rules)[0]

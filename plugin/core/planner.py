@@ -39,7 +39,7 @@ from .mission.fleet import Fleet
 from .mission.plan import BASE, MissionPlan, UavRoute, Waypoint
 from .mission.separation import SeparationRules
 from .mission.validate import validate_plan
-from .plan_builder import build_plan
+from .plan_builder import build_sortie_plan
 from .progress import NullProgress, Progress
 from .routing.backends import make_solver
 from .routing.budget import (
@@ -48,6 +48,7 @@ from .routing.budget import (
     MIN_ROUND_S,
     POLISH_SHARE,
     ROUND_WORSE,
+    SEED_SHARE,
     TOLERANCE,
     Deadline,
 )
@@ -64,6 +65,8 @@ from .routing.graph import (
 from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
 from .routing.paper_model import solve_paper_model
 from .routing.pipeline import PipelineSettings, solve_by_pipeline
+from .sorties.search import SortieCosts, SortiePlan, canonical_slots, sweep_order
+from .sorties.solve import solve_sorties
 from .units import minutes
 
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
@@ -135,25 +138,33 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     if times.shape != (fleet.size, 2 * len(rows) + 1, 2 * len(rows) + 1):
         raise ValueError(f"times must be (M, N, N) with M = {fleet.size}, N = {2 * len(rows) + 1}; "
                          f"got {times.shape}")
+    fleet, times = _launch_order_free(fleet, times)
     _explain_infeasible(rows, fleet, times)
     _raise_if_canceled(progress)
     budget = Deadline(options.time_limit_s)
     progress = _Monotone(progress)
     problem = _Problem(times, fleet, options, progress, budget)
-    if options.balancing == "iterative":
-        tours, status, first = problem.balance(len(rows))
+    if fleet.single_sortie and fleet.one_kind:
+        tours, status, bound = problem.solve_paper_problem(len(rows))
+        flights = {(slot, 1): tour for slot, tour in tours.items()}
+        order = [(slot, 1) for slot in sorted(tours)]
     else:
-        progress.report(0.05, tr("Solving the routing problem"))
-        first = problem.solve_round(list(range(fleet.size)), list(range(1, len(rows) + 1)),
-                                    options.uav_count, _round_time(budget, 1.0))
-        problem.raise_if_unsolved(first)
-        tours, status = problem.launched(first), first.status
+        flights, order, status, bound = problem.solve_sorties(rows)
     progress.report(0.95, tr("Building the plan"))
-    plan = _honest(build_plan(rows, base, fleet, times, tours, status, first.lower_bound_s, separation),
-                   options.mip_gap)
-    _self_check(plan, sorted(tours), rows, fleet, times, modelled, separation)
+    plan, slots = build_sortie_plan(rows, base, fleet, times, flights, order, status, bound, separation)
+    plan = _honest(plan, options.mip_gap)
+    _self_check(plan, slots, rows, fleet, times, modelled, separation)
     progress.report(1.0, "")
     return plan
+
+
+def _launch_order_free(fleet: Fleet, times: np.ndarray) -> tuple[Fleet, np.ndarray]:
+    """A mixed fleet in the search's own order (:func:`.sorties.search.canonical_slots`), its times with it:
+    the plan never depends on how the fleet table is sorted; the optimiser chooses the launch order."""
+    if fleet.one_kind:
+        return fleet, times
+    slots = canonical_slots(fleet)
+    return replace(fleet, uavs=tuple(fleet.uavs[k] for k in slots)), times[slots]
 
 
 def _honest(plan: MissionPlan, mip_gap: float) -> MissionPlan:
@@ -211,13 +222,23 @@ def _explain_infeasible(rows: tuple[Row, ...], fleet: Fleet, times: np.ndarray) 
                     battery=_minutes(batteries[longest])),
                 "MAX_FLIGHT_TIME")
     need = least_total_flight(times, 1)
-    capacity = float(batteries.sum())
+    if fleet.chargers:
+        return                                  # spent batteries are charged again: no total limit
+    capacity = float(sum(uav.usable_flight_s * uav.batteries for uav in fleet.uavs))
+    if need > capacity and not fleet.single_sortie:
+        raise InfeasibleMission(
+            tr("The rows need at least {need} min of flight in total, but the {batteries} charged batteries "
+               "of the {fleet} UAVs allow {capacity} min together: raise BATTERIES (or the fleet table's "
+               "batteries column), add CHARGERS, raise MAX_UAVS, or cover a smaller area.").format(
+                need=_minutes(need), batteries=sum(uav.batteries for uav in fleet.uavs), fleet=fleet.size,
+                capacity=_minutes(capacity)), "BATTERIES")
     if need > capacity:
         uavs = fleet.size + ceil((need - capacity) / batteries[longest])
         raise InfeasibleMission(
             tr("The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs "
                "allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is "
-               "{fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, or cover a smaller area.").format(
+               "{fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, give each UAV more BATTERIES to swap, or cover a "
+               "smaller area.").format(
                 need=_minutes(need), fleet=fleet.size, capacity=_minutes(capacity), uavs=uavs),
             "MAX_UAVS")
 
@@ -235,6 +256,7 @@ class _Problem:
         self.times = times
         self.delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
         self.batteries = np.array([uav.usable_flight_s for uav in fleet.uavs], dtype=float)
+        self.fleet = fleet
         self.options = options
         self.progress = progress
         self.budget = budget
@@ -304,6 +326,47 @@ class _Problem:
             raise PlanningError(
                 tr("No plan was found within the time limit of {seconds:g} s; raise TIME_LIMIT.").format(
                     seconds=self.options.time_limit_s), "TIME_LIMIT")
+
+    def solve_paper_problem(self, row_total: int) -> tuple[dict[int, tuple[int, ...]], str, float | None]:
+        """One sortie per UAV (eqs. 5–16): (tours by slot, status, proven bound on V)."""
+        if self.options.balancing == "iterative":
+            tours, status, first = self.balance(row_total)
+            return tours, status, first.lower_bound_s
+        self.progress.report(0.05, tr("Solving the routing problem"))
+        first = self.solve_round(list(range(self.times.shape[0])), list(range(1, row_total + 1)),
+                                 self.options.uav_count, _round_time(self.budget, 1.0))
+        self.raise_if_unsolved(first)
+        return self.launched(first), first.status, first.lower_bound_s
+
+    def solve_sorties(self, rows: tuple[Row, ...]):
+        """Several sorties per UAV, or a mixed fleet's launch order (:mod:`.sorties`): the paper's plan first
+        (when its batteries can fly every row once) as a seed, then the search over sorties. Returns (tours
+        by (slot, sortie), the crew's task list, status, proven bound on V)."""
+        fleet = self.fleet
+        instance = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals)
+        costs = SortieCosts(instance, fleet)
+        seeds = []
+        if least_total_flight(self.times, 1) <= float(self.batteries.sum()):
+            self.progress.report(0.05, tr("Solving the routing problem with one sortie per UAV"))
+            single = replace(fleet, uavs=tuple(replace(uav, batteries=1) for uav in fleet.uavs), chargers=0)
+            first = _Problem(self.times, single, self.options, self.progress, self.budget).solve_round(
+                list(range(fleet.size)), list(range(1, len(rows) + 1)), self.options.uav_count,
+                _round_time(self.budget, SEED_SHARE))
+            tours = self.launched(first)
+            if tours:
+                seeds.append(SortiePlan({slot: [costs.passes_of(slot, tour)] for slot, tour in tours.items()},
+                                        [(slot, 1) for slot in sorted(tours)]))
+        _raise_if_canceled(self.progress)
+        self.progress.report(0.3, tr("Planning sorties and battery swaps"))
+        lines = [row.line_index for row in rows]
+        result = solve_sorties(instance, fleet, sweep_order(len(rows), lines),
+                               max(self.budget.remaining(), MIN_ROUND_S), self.options.mip_gap,
+                               self.progress.is_canceled, self._progress_hook(1.0), seeds)
+        if result is None:
+            raise InfeasibleMission(tr(
+                "No plan of sorties flies every row within the batteries: raise BATTERIES, MAX_UAVS or "
+                "MAX_FLIGHT_TIME, add CHARGERS, or choose a BASE closer to the area."), "BATTERIES")
+        return result.tours, result.order, result.status, result.lower_bound_s
 
     @staticmethod
     def launched(result: RoutingResult) -> dict[int, tuple[int, ...]]:
@@ -383,11 +446,11 @@ class _Monotone:
         self.inner.report(self.fraction, message)
 
 
-def _self_check(plan: MissionPlan, slots: list[int], rows: tuple[Row, ...], fleet: Fleet,
+def _self_check(plan: MissionPlan, slot_of: dict[int, int], rows: tuple[Row, ...], fleet: Fleet,
                 times: np.ndarray, modelled: bool, separation: SeparationRules | None) -> None:
-    """Run the independent validator on the plan, with the travel times the solver used; the flown lines
-    too when those times are the flight model's (``modelled``), not a caller's."""
-    slot_of = {route.launch_order: slot for route, slot in zip(plan.routes, slots)}
+    """Run the independent validator on the plan, with the travel times the solver used (``slot_of``: each
+    UAV number's slot in ``times``); the flown lines too when those times are the flight model's
+    (``modelled``), not a caller's."""
     position_of = {row.row_id: position for position, row in enumerate(rows, start=1)}
 
     def node(waypoint: Waypoint) -> int:

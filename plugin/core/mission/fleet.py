@@ -5,7 +5,7 @@ Times are seconds, speeds metres per second. UAV ``k`` (1-based) is the k-th lau
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from math import ceil, isfinite
 
 from ..errors import PlanningError
@@ -26,6 +26,13 @@ class Uav:
     """Share of the endurance never planned (``BATTERY_RESERVE`` / 100)."""
     batteries: int = 1
     """B_k: charged batteries at the base for this UAV (``BATTERIES``), one per sortie (eq. 33)."""
+
+    @property
+    def kind(self) -> tuple:
+        """What makes two UAVs fly a plan differently: speed, flight model (its altitudes aside: a layer is
+        the launch rank's, issue 16), usable battery and batteries."""
+        return (self.speed_ms, replace(self.flight, altitude_m=0.0, transit_altitude_m=None),
+                self.usable_flight_s, self.batteries)
 
     @property
     def usable_flight_s(self) -> float:
@@ -77,6 +84,11 @@ class Fleet:
         """How many sorties UAV ``k`` (0-based, table order) may fly: its batteries, or None (no limit)
         when field chargers recharge spent batteries (eq. 33)."""
         return None if self.chargers > 0 else self.uavs[k].batteries
+
+    @property
+    def one_kind(self) -> bool:
+        """Every UAV flies alike (:attr:`Uav.kind`): which one launches k-th does not matter."""
+        return len({uav.kind for uav in self.uavs}) == 1
 
     @property
     def single_sortie(self) -> bool:

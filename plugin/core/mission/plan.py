@@ -121,6 +121,8 @@ class UavRoute:
     flown: FlownPath
     hold_s: float = 0.0
     """Seconds held at the hold point for a landing slot (``LANDING_INTERVAL``), in the flight time."""
+    sortie: int = 1
+    """Which of its UAV's sorties this is (1 … n_k, issue 17); one route per sortie."""
 
     @property
     def launch_s(self) -> float:
@@ -141,7 +143,7 @@ class UavRoute:
 class MissionPlan:
     base: Point
     routes: tuple[UavRoute, ...]
-    """Launched UAVs only, in launch order."""
+    """One per sortie of the launched UAVs, by launch order then sortie."""
     status: str
     """``"optimal"`` (the mission time proven: the gap is 0, or within the solve's mip_gap), ``"time limit"``
     (best plan found, not proven) or ``"feasible"`` (a valid plan whose mission time is not proven, e.g. a
@@ -152,6 +154,9 @@ class MissionPlan:
     """The space-time check of the routes (issue 16), None when not asked for."""
     unspaced_mission_s: float | None = None
     """The mission time before the landing slots and take-off delays that keep the UAVs apart."""
+    tasks: tuple[Task, ...] = ()
+    """The crew's schedule (issue 17): setups, swaps, charges, take-offs and landings in time order, UAVs
+    by launch order."""
 
     @property
     def gap(self) -> float | None:
@@ -164,4 +169,8 @@ class MissionPlan:
 
     @property
     def uavs_used(self) -> int:
+        return len({route.launch_order for route in self.routes})
+
+    @property
+    def sorties(self) -> int:
         return len(self.routes)

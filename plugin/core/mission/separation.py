@@ -54,6 +54,9 @@ class Conflict:
     """Midway between the two at the closest moment."""
     alt_a_m: float
     alt_b_m: float
+    sortie_a: int = 1
+    sortie_b: int = 1
+    """Which sortie of each UAV (issue 17)."""
 
 
 @dataclass(frozen=True)
@@ -116,7 +119,7 @@ def _pair(a: UavRoute, b: UavRoute, separation_m: float, altitude_step_m: float,
         middle = (where_a + where_b) / 2
         conflicts.append(Conflict(a.launch_order, b.launch_order, float(cuts[index]), float(cuts[last + 1]),
                                   float(when), float(horizontal[worst]), (float(middle[0]), float(middle[1])),
-                                  float(where_a[2]), float(where_b[2])))
+                                  float(where_a[2]), float(where_b[2]), a.sortie, b.sortie))
     return conflicts, least
 
 
@@ -125,9 +128,11 @@ def separation_report(routes: Sequence[UavRoute], separation_m: float, altitude_
     """Every conflict between two routes of one plan (eq. 27), in time order, and the least separation."""
     conflicts: list[Conflict] = []
     least = np.inf
-    ordered = sorted(routes, key=lambda route: route.launch_order)
+    ordered = sorted(routes, key=lambda route: (route.launch_order, route.sortie))
     for i, a in enumerate(ordered):
         for b in ordered[i + 1:]:
+            if a.launch_order == b.launch_order:
+                continue                        # one UAV's sorties never fly at once
             found, closest = _pair(a, b, separation_m, altitude_step_m, step_s)
             conflicts.extend(found)
             least = min(least, closest)

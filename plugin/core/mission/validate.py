@@ -17,6 +17,7 @@ from math import ceil, hypot
 from ..geometry.rows import Point, Row
 from ..i18n import tr
 from ..iterate import pairwise
+from .crew_check import check_crew
 from .fleet import Fleet
 from .flown_check import check_flown_route
 from .plan import BASE, ROW_END, ROW_START, MissionPlan, RowVisit, UavRoute, Waypoint
@@ -86,15 +87,28 @@ class _Check:
                 k=k, what=what, reported=reported, expected=expected))
 
     def fleet_use(self) -> None:
-        orders = [route.launch_order for route in self.plan.routes]
-        if orders != list(range(1, len(orders) + 1)):
+        numbers = list(dict.fromkeys(route.launch_order for route in self.plan.routes))   # in route order
+        if numbers != list(range(1, len(numbers) + 1)):
             self.say(tr("Launch orders are {orders}, not 1 … {count}.").format(
-                orders=orders, count=len(orders)))
+                orders=numbers, count=len(numbers)))
+        by_uav: dict[int, list[int]] = {}
+        for route in self.plan.routes:
+            by_uav.setdefault(route.launch_order, []).append(route.sortie)
+        for k, sorties in by_uav.items():
+            if sorted(sorties) != list(range(1, len(sorties) + 1)):
+                self.say(tr("UAV {k} flies sorties {sorties}, not 1 … {count}.").format(
+                    k=k, sorties=sorted(sorties), count=len(sorties)))
         available = Counter(self.fleet.uavs)
-        for uav, times in Counter(route.uav for route in self.plan.routes).items():
+        uav_of = {route.launch_order: route.uav for route in self.plan.routes}
+        for uav, times in Counter(uav_of.values()).items():
             if times > available[uav]:
                 self.say(tr("{name} flies {times} routes; the fleet has it {count} time(s).").format(
                     name=uav.name, times=times, count=available[uav]))
+
+    @property
+    def single_sorties(self) -> bool:
+        """Every UAV flies once: the take-offs are eq. 26's, the operators eq. 7's."""
+        return all(route.sortie == 1 for route in self.plan.routes)
 
     def launch_time(self, k: int) -> float:
         """UAV k's take-off: its operator's setup done (eq. 7) and Δ_L after the one before (eq. 26)."""
@@ -108,18 +122,9 @@ class _Check:
     def route(self, route: UavRoute) -> tuple[float, float]:
         """Check one route; return its recomputed (flight time, landing time)."""
         k = route.launch_order
-        operators, setup = self.fleet.operators, self.fleet.setup_time_s
-        ready = self.launch_time(k)
         delay = route.setup_delay_s
-        if self.separation is None:
-            self.compare(tr("setup delay"), k, delay, ready)
-        elif delay < ready - RELATIVE_TOLERANCE * max(ready, 1.0):
-            self.say(tr("UAV {k} takes off at {launch:.1f} s, before it can (at {ready:.1f} s, eq. 26).")
-                     .format(k=k, launch=delay, ready=ready))
-        self.compare(tr("setup start"), k, route.setup_start_s, setup * (ceil(k / operators) - 1))
-        if route.operator != (k - 1) % operators + 1:
-            self.say(tr("UAV {k}: operator is {operator}, expected {expected}.").format(
-                k=k, operator=route.operator, expected=(k - 1) % operators + 1))
+        if self.single_sorties:
+            self.eq26_launch(route)
         self.waypoints(route)
         legs = [self.leg_time(route, a, b) for a, b in pairwise(route.waypoints)]
         if route.hold_s < 0 or (route.hold_s > 0 and self.separation is None):
@@ -143,6 +148,22 @@ class _Check:
             self.say(tr("UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min (the reserve "
                         "kept).").format(k=k, flight=flight / 60, battery=battery / 60))
         return flight, delay + flight
+
+    def eq26_launch(self, route: UavRoute) -> None:
+        """UAV k set up by operator (k − 1) mod O + 1 from t_s·(ceil(k/O) − 1), off at d_k (eqs. 7, 26)."""
+        k = route.launch_order
+        operators, setup = self.fleet.operators, self.fleet.setup_time_s
+        ready = self.launch_time(k)
+        delay = route.setup_delay_s
+        if self.separation is None:
+            self.compare(tr("setup delay"), k, delay, ready)
+        elif delay < ready - RELATIVE_TOLERANCE * max(ready, 1.0):
+            self.say(tr("UAV {k} takes off at {launch:.1f} s, before it can (at {ready:.1f} s, eq. 26).")
+                     .format(k=k, launch=delay, ready=ready))
+        self.compare(tr("setup start"), k, route.setup_start_s, setup * (ceil(k / operators) - 1))
+        if route.operator != (k - 1) % operators + 1:
+            self.say(tr("UAV {k}: operator is {operator}, expected {expected}.").format(
+                k=k, operator=route.operator, expected=(k - 1) % operators + 1))
 
     def waypoints(self, route: UavRoute) -> None:
         k, waypoints = route.launch_order, route.waypoints
@@ -232,13 +253,17 @@ def validate_plan(plan: MissionPlan, rows: Sequence[Row], fleet: Fleet,
     ``check_flown`` each route's flown line is checked too (:func:`.flown_check.check_flown_route`: its
     length and time recomputed from the geometry, its turns, its straight rows, its marks). With
     ``separation`` (issue 16) a take-off may be later than eq. 26 allows, a route may hold for its landing
-    slot, and the spacing of take-offs and landings and the separation between the routes are checked.
+    slot, and the spacing of take-offs and landings and the separation between the routes are checked. A
+    plan of sorties (issue 17) has its crew's schedule checked by :func:`.crew_check.check_crew`: one route
+    per sortie, each within its battery, every row flown once over all sorties.
     """
     check = _Check(plan, rows, fleet, leg_time or _geometric_leg_time, check_flown, separation)
     check.fleet_use()
     times = [check.route(route) for route in plan.routes]
     check.coverage()
     check.spacing()
+    if plan.tasks:
+        check_crew(plan, fleet, check.say)
     flights = tuple(flight for flight, _ in times)
     lands = tuple(land for _, land in times)
     mission = max(lands, default=0.0)

@@ -93,3 +93,7 @@ class Deadline:
     def at(seconds: float) -> float:
         """The :func:`time.monotonic` instant ``seconds`` from now (the deadlines of the stages' solvers)."""
         return time.monotonic() + seconds
+
+
+SEED_SHARE = 0.3
+"""Share of the limit a plan of sorties gives the paper's plan (one sortie per UAV) it starts from."""

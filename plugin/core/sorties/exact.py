@@ -1,7 +1,7 @@
 """The exact search for small jobs: every way to cut the rows into sorties, every crew schedule of them.
 
-For one kind of UAV (same times, battery and batteries), no field charger and no launch interval, with at most
-:data:`MAX_EXACT_ROWS` rows:
+For one kind of UAV (the same travel times, battery and batteries), no field charger and no launch
+interval, with at most :data:`MAX_EXACT_ROWS` rows:
 
 1. every set of rows one sortie can fly within L, with its least flight (the Held–Karp table of
    :func:`..routing.held_karp.tour_table`): the best sortie over a set of rows is the quickest tour over
@@ -42,7 +42,8 @@ def exact_plan(costs: SortieCosts, incumbent: SortiePlan, deadline: float,
     """The optimal plan (``incumbent`` itself when nothing beats it), or None when the jobs are not
     small enough (module docstring) or the search does not end by ``deadline``."""
     fleet, instance = costs.fleet, costs.instance
-    if costs.rows > MAX_EXACT_ROWS or fleet.chargers or fleet.launch_interval_s > 0:
+    same_times = all(np.array_equal(instance.times[0], instance.times[k]) for k in range(fleet.size))
+    if costs.rows > MAX_EXACT_ROWS or fleet.chargers or fleet.launch_interval_s > 0 or not same_times:
         return None
     try:
         table = tour_table(instance.times[0], costs.rows, instance.avoid_diagonals, costs.cap(0),
@@ -153,7 +154,7 @@ class _Search:
                     continue
                 if uav is not None:
                     tried_states.add(uavs[uav])
-                who = pick_operator(operators, ready)
+                who = pick_operator(operators, ready, [0] * len(operators))
                 end = max(operators[who], ready) + (setup if uav is None else swap)
                 landing = end + flight
                 saved = operators[who]

@@ -44,13 +44,14 @@ def battery_of(sortie: int, batteries: int) -> int:
     return (sortie - 1) % batteries + 1
 
 
-def pick_operator(free: list[float], ready: float) -> int:
-    """The operator for a task ready at ``ready``: of those free by then, the one free last; else the one
-    free first."""
+def pick_operator(free: list[float], ready: float, served: list[int]) -> int:
+    """The operator for a task ready at ``ready``: of those free by then, the one free last (then the one
+    who has served fewest tasks, as eq. 7 hands UAV k to operator (k − 1) mod O + 1); else the one free
+    first."""
     idle = [index for index, at in enumerate(free) if at <= ready]
     if idle:
-        return max(idle, key=lambda index: (free[index], -index))
-    return min(range(len(free)), key=lambda index: (free[index], index))
+        return max(idle, key=lambda index: (free[index], -served[index], -index))
+    return min(range(len(free)), key=lambda index: (free[index], served[index], index))
 
 
 def check_order(flights: Mapping[int, Sequence[float]], order: Sequence[FlightKey]) -> None:
@@ -81,6 +82,7 @@ class Crew:
         self.fleet = fleet
         self.record = record
         self.operators = [0.0] * fleet.operators
+        self.served = [0] * fleet.operators
         self.chargers = [0.0] * fleet.chargers
         self.charged: dict[FlightKey, float] = {}
         self.takeoffs: dict[FlightKey, float] = {}
@@ -104,7 +106,7 @@ class Crew:
         ready = self.ready(slot, sortie)
         if ready is None:
             return None
-        who = pick_operator(self.operators, ready)
+        who = pick_operator(self.operators, ready, self.served)
         start = max(self.operators[who], ready)
         end = start + (self.fleet.setup_time_s if sortie == 1 else self.fleet.swap_time_s)
         takeoff = max(end, not_before)
@@ -120,6 +122,7 @@ class Crew:
         if placed is None:
             raise ValueError(f"sortie {sortie} of slot {slot} has no charged battery")
         self.operators[placed.operator] = placed.end_s
+        self.served[placed.operator] += 1
         batteries = self.fleet.uavs[slot].batteries
         if sortie > 1 and recharge and self.chargers:
             charger = min(range(len(self.chargers)), key=lambda index: (self.chargers[index], index))

@@ -66,7 +66,7 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     hear = on_progress or (lambda mission, lower: None)
     hear(costs.key(starts[0])[0], bound)
     target = bound * (1 + max(mip_gap, TOLERANCE))
-    exact_possible = _one_kind(fleet)
+    exact_possible = fleet.one_kind
     share = SEARCH_SHARE if exact_possible else 1.0
     best = _searched(costs, starts, time.monotonic() + (deadline - time.monotonic()) * share, target,
                      should_stop, lambda mission: hear(mission, bound))
@@ -114,7 +114,3 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
         if costs.key(improved) < costs.key(best):
             best = improved
     return best
-
-
-def _one_kind(fleet: Fleet) -> bool:
-    return len({(uav.speed_ms, uav.flight, uav.usable_flight_s, uav.batteries) for uav in fleet.uavs}) == 1
