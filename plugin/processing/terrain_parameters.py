@@ -187,10 +187,31 @@ def check_terrain(feedback, area_rows, plan) -> None:
     if terrain is None:
         return
     least = check_clearance(plan.routes, terrain)
+    rows = {row.row_id: row for row in area_rows.decomposition.rows}
+    for route in plan.routes:
+        excess = above_profile(route, rows)
+        if excess > 0.5:
+            feedback.pushInfo(tr("UAV {k} flies up to {excess:.1f} m higher than its altitude above the "
+                                 "ground over rows steeper than it can climb or descend at its speed (eq. "
+                                 "42).").format(k=route.launch_order, excess=excess))
     if math.isfinite(least):
         feedback.pushInfo(tr("Least height above the ground in flight (off the take-off and landing): "
                              "{least:.1f} m (MIN_CLEARANCE {clearance:g} m).").format(
             least=least, clearance=terrain.min_clearance_m))
+
+
+def above_profile(route, rows) -> float:
+    """The most a route's row waypoints are above its flight altitude over their rows' ground (eq. 40): what
+    a fixed wing's climb envelope (eq. 42) adds, metres (0 when it follows the ground exactly)."""
+    excess = 0.0
+    for mark in route.flown.marks:
+        row = rows.get(mark.row_id)
+        if row is None or not row.profile:
+            continue
+        along = math.hypot(mark.xy[0] - row.start[0], mark.xy[1] - row.start[1])
+        ground = float(np.interp(along, *zip(*row.profile)))
+        excess = max(excess, mark.alt_m - route.uav.flight.altitude_m - ground)
+    return excess
 
 
 def with_altitude_reference(mission, area_rows):
