@@ -103,16 +103,17 @@ class PlanMissionAlgorithm(UavAlgorithm):
         add_terrain_parameters(self)  # issue 18: DEM, TERRAIN_MODE, TERRAIN_SPACING, MIN_CLEARANCE
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
                  tr("Where to save the routes: one 3-D line per launched UAV, the path it flies from "
-                    "take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base), "
-                    "with its launch order, name, setup, take-off, flight and landing minutes from mission "
-                    "start, length in metres, rows, battery use (percent of the full endurance), vehicle "
-                    "type, speed, turn radius and reserve."))
+                    "take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base, or "
+                    "above sea level with a DEM), with its launch order, name, setup, take-off, flight and "
+                    "landing minutes from mission start, length in metres, rows, battery use (percent of "
+                    "the full endurance), vehicle type, speed, turn radius and reserve."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_WAYPOINTS", tr("Waypoints"), SOURCE_POINT),
                  tr("Where to save the waypoints of each UAV's mission, in flight order: UAV, sequence, kind "
                     "(base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run "
-                    "before a row; row_start, camera on; row_end, camera off; lead_out, end of the run after "
-                    "it; approach, start of a fixed wing's landing descent), row, height above the base in "
-                    "metres and minutes from mission start."))
+                    "before a row; row_start, camera on; terrain, along a terrain-following row; row_end, "
+                    "camera off; lead_out, end of the run after it; approach, start of a fixed wing's "
+                    "landing descent), row, height above the base in metres (the points' Z: above sea "
+                    "level with a DEM) and minutes from mission start."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
                  tr("Where to save the rows with the UAV that flies each, its place in that UAV's route "
                     "and the direction flown (forward: from node_a to node_b)."))
