@@ -44,6 +44,10 @@
       <translation>Fim da faixa {row}, câmera desligada</translation>
     </message>
     <message>
+      <source>Along row {row}, following the ground, camera on</source>
+      <translation>Ao longo da faixa {row}, seguindo o terreno, câmera ligada</translation>
+    </message>
+    <message>
       <source>UAV {k} — {name}</source>
       <translation>VANT {k} — {name}</translation>
     </message>
@@ -204,12 +208,20 @@
       <translation>A distância de disparo da câmera deve ser maior que 0 m; foi recebido {value}.</translation>
     </message>
     <message>
+      <source>The launch point's elevation must be a number of metres, got {value}.</source>
+      <translation>A elevação do ponto de lançamento deve ser um número de metros; veio {value}.</translation>
+    </message>
+    <message>
       <source>The cruise speed must be more than 0 m/s, got {value}.</source>
       <translation>A velocidade de cruzeiro deve ser maior que 0 m/s; foi recebido {value}.</translation>
     </message>
     <message>
       <source>The flown line of {name} has a point without a valid height.</source>
       <translation>A linha voada de {name} tem um ponto sem altura válida.</translation>
+    </message>
+    <message>
+      <source>Rows at several heights need the fixed wing's TURN_RADIUS (more than 0 m): it circles to climb or descend where the way between them is too short.</source>
+      <translation>Faixas em várias alturas exigem o TURN_RADIUS da asa fixa (mais de 0 m): ela circula para subir ou descer onde o caminho entre elas é curto demais.</translation>
     </message>
     <message>
       <source>MAX_BANK must be more than 0° and less than 90°.</source>
@@ -488,6 +500,62 @@
       <translation>A geometria da área era inválida ({reason}); ela foi corrigida.</translation>
     </message>
     <message>
+      <source>The crew's schedule lists a task twice.</source>
+      <translation>A escala da equipe lista uma tarefa duas vezes.</translation>
+    </message>
+    <message>
+      <source>A setup or swap has no operator 1 … {count}.</source>
+      <translation>Uma preparação ou troca não tem operador 1 … {count}.</translation>
+    </message>
+    <message>
+      <source>Two take-offs are less than {interval:g} s apart.</source>
+      <translation>Duas decolagens estão a menos de {interval:g} s uma da outra.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s}: no {task} before it.</source>
+      <translation>VANT {k}, surtida {s}: sem {task} antes dela.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s}: the {task} takes {took:.1f} s, not {duration:.1f} s.</source>
+      <translation>VANT {k}, surtida {s}: a tarefa {task} leva {took:.1f} s, e não {duration:.1f} s.</translation>
+    </message>
+    <message>
+      <source>UAV {k}: the swap before sortie {s} starts before it has landed.</source>
+      <translation>VANT {k}: a troca antes da surtida {s} começa antes de ele ter pousado.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s} takes off before its {task} is done.</source>
+      <translation>VANT {k}, a surtida {s} decola antes de terminar a sua tarefa {task}.</translation>
+    </message>
+    <message>
+      <source>Operator {operator} starts a task for UAV {k} at {minute:.2f} min before finishing the one before.</source>
+      <translation>O operador {operator} começa uma tarefa do VANT {k} em {minute:.2f} min antes de terminar a anterior.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s}: the schedule's {task} is not the route's.</source>
+      <translation>VANT {k}, surtida {s}: a tarefa {task} da escala não é a da rota.</translation>
+    </message>
+    <message>
+      <source>UAV {k} flies {count} sorties with {batteries} batteries and no charger.</source>
+      <translation>O VANT {k} voa {count} surtidas com {batteries} baterias e nenhum carregador.</translation>
+    </message>
+    <message>
+      <source>Charger {charger} charges two batteries at once.</source>
+      <translation>O carregador {charger} carrega duas baterias ao mesmo tempo.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s} flies battery {battery}, not its turn's.</source>
+      <translation>VANT {k}, a surtida {s} voa com a bateria {battery}, e não com a da sua vez.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s} flies a battery that was never charged.</source>
+      <translation>VANT {k}, a surtida {s} voa com uma bateria que nunca foi carregada.</translation>
+    </message>
+    <message>
+      <source>UAV {k}, sortie {s}: its battery's charge does not fit between the swaps.</source>
+      <translation>VANT {k}, surtida {s}: a carga da sua bateria não cabe entre as trocas.</translation>
+    </message>
+    <message>
       <source>The fleet is empty: give at least one UAV.</source>
       <translation>A frota está vazia: informe pelo menos um VANT.</translation>
     </message>
@@ -504,6 +572,18 @@
       <translation>LAUNCH_INTERVAL deve ser de zero ou mais segundos.</translation>
     </message>
     <message>
+      <source>SWAP_TIME must be zero or more minutes.</source>
+      <translation>SWAP_TIME deve ser zero ou mais minutos.</translation>
+    </message>
+    <message>
+      <source>CHARGERS must be zero or more.</source>
+      <translation>CHARGERS deve ser zero ou mais.</translation>
+    </message>
+    <message>
+      <source>CHARGE_TIME must be more than 0 minutes when there are CHARGERS.</source>
+      <translation>CHARGE_TIME deve ser mais de 0 minutos quando há CHARGERS.</translation>
+    </message>
+    <message>
       <source>MAX_UAVS must be at least 1.</source>
       <translation>MAX_UAVS deve ser pelo menos 1.</translation>
     </message>
@@ -514,6 +594,10 @@
     <message>
       <source>Maximum flight time of {name} must be more than 0 min.</source>
       <translation>O tempo máximo de voo de {name} deve ser maior que 0 min.</translation>
+    </message>
+    <message>
+      <source>{name} needs at least one charged battery (BATTERIES, or the fleet table's batteries column).</source>
+      <translation>{name} precisa de pelo menos uma bateria carregada (BATTERIES, ou a coluna batteries da tabela da frota).</translation>
     </message>
     <message>
       <source>BATTERY_RESERVE of {name} must be from 0 % to less than 100 %.</source>
@@ -564,16 +648,16 @@
       <translation>VANT {k}: uma entrada reta ou saída reta da faixa {row} não tem {lead:.1f} m de comprimento.</translation>
     </message>
     <message>
-      <source>setup start</source>
-      <translation>início da preparação</translation>
-    </message>
-    <message>
       <source>flight time</source>
       <translation>tempo de voo</translation>
     </message>
     <message>
       <source>landing time</source>
       <translation>horário de pouso</translation>
+    </message>
+    <message>
+      <source>setup start</source>
+      <translation>início da preparação</translation>
     </message>
     <message>
       <source>setup delay</source>
@@ -596,16 +680,16 @@
       <translation>As ordens de lançamento são {orders}, e não 1 … {count}.</translation>
     </message>
     <message>
-      <source>UAV {k}: operator is {operator}, expected {expected}.</source>
-      <translation>VANT {k}: o operador é {operator}, mas era esperado {expected}.</translation>
-    </message>
-    <message>
       <source>UAV {k} holds {hold:.1f} s for a landing slot nobody asked for.</source>
       <translation>O VANT {k} fica em espera {hold:.1f} s por uma vaga de pouso que ninguém pediu.</translation>
     </message>
     <message>
       <source>UAV {k} flies {flight:.2f} min, its battery allows {battery:.2f} min (the reserve kept).</source>
       <translation>O VANT {k} voa {flight:.2f} min, mas a sua bateria permite {battery:.2f} min (mantida a reserva).</translation>
+    </message>
+    <message>
+      <source>UAV {k}: operator is {operator}, expected {expected}.</source>
+      <translation>VANT {k}: o operador é {operator}, mas era esperado {expected}.</translation>
     </message>
     <message>
       <source>UAV {k}: {count} waypoints cannot be base, row ends in pairs, base.</source>
@@ -632,16 +716,20 @@
       <translation>O limite inferior de {lower:.3f} s é maior que o tempo de missão de {mission:.3f} s.</translation>
     </message>
     <message>
+      <source>UAV {k} flies sorties {sorties}, not 1 … {count}.</source>
+      <translation>O VANT {k} voa as surtidas {sorties}, e não 1 … {count}.</translation>
+    </message>
+    <message>
       <source>{name} flies {times} routes; the fleet has it {count} time(s).</source>
       <translation>{name} voa {times} rotas, mas aparece {count} vez(es) na frota.</translation>
     </message>
     <message>
-      <source>UAV {k} takes off at {launch:.1f} s, before it can (at {ready:.1f} s, eq. 26).</source>
-      <translation>O VANT {k} decola em {launch:.1f} s, antes de poder (em {ready:.1f} s, eq. 26).</translation>
-    </message>
-    <message>
       <source>UAV {k}: waypoint {index} has ETA {eta:.3f} s, recomputed {expected:.3f} s.</source>
       <translation>VANT {k}: o ponto de passagem {index} tem ETA de {eta:.3f} s, mas o valor recalculado é {expected:.3f} s.</translation>
+    </message>
+    <message>
+      <source>UAV {k} takes off at {launch:.1f} s, before it can (at {ready:.1f} s, eq. 26).</source>
+      <translation>O VANT {k} decola em {launch:.1f} s, antes de poder (em {ready:.1f} s, eq. 26).</translation>
     </message>
     <message>
       <source>UAV {k}: the route does not start and end at the base.</source>
@@ -660,6 +748,10 @@
       <translation>A faixa {row} é percorrida {times} vezes em vez de uma só.</translation>
     </message>
     <message>
+      <source>The landings could not be spaced {interval:g} s apart within {rounds} re-timings: lower LANDING_INTERVAL.</source>
+      <translation>Não foi possível espaçar os pousos de {interval:g} s em {rounds} reajustes de horário: diminua LANDING_INTERVAL.</translation>
+    </message>
+    <message>
       <source>The UAVs could not be kept {distance:g} m apart within {rounds} re-timings: raise ALTITUDE_STEP, lower SEPARATION or fly fewer UAVs (MAX_UAVS).</source>
       <translation>Não foi possível manter os VANTs a {distance:g} m uns dos outros em {rounds} reprogramações de horários: aumente ALTITUDE_STEP, reduza SEPARATION ou voe com menos VANTs (MAX_UAVS).</translation>
     </message>
@@ -676,12 +768,24 @@
       <translation>Montando o plano</translation>
     </message>
     <message>
+      <source>There are no rows to fly: check the area (INPUT) and the camera settings.</source>
+      <translation>Não há faixas a percorrer: verifique a área (INPUT) e as configurações da câmera.</translation>
+    </message>
+    <message>
       <source>Solving the routing problem</source>
       <translation>Resolvendo o problema de roteamento</translation>
     </message>
     <message>
-      <source>There are no rows to fly: check the area (INPUT) and the camera settings.</source>
-      <translation>Não há faixas a percorrer: verifique a área (INPUT) e as configurações da câmera.</translation>
+      <source>Planning sorties and battery swaps</source>
+      <translation>Planejando surtidas e trocas de bateria</translation>
+    </message>
+    <message>
+      <source>Solving the routing problem with one sortie per UAV</source>
+      <translation>Resolvendo o problema de roteamento com uma surtida por VANT</translation>
+    </message>
+    <message>
+      <source>No plan of sorties flies every row within the batteries: raise BATTERIES, MAX_UAVS or MAX_FLIGHT_TIME, add CHARGERS, or choose a BASE closer to the area.</source>
+      <translation>Nenhum plano de surtidas voa todas as faixas dentro das baterias: aumente BATTERIES, MAX_UAVS ou MAX_FLIGHT_TIME, acrescente CHARGERS ou escolha uma BASE mais perto da área.</translation>
     </message>
     <message>
       <source>Unknown FORMULATION "{name}": choose strong or paper.</source>
@@ -692,8 +796,12 @@
       <translation>BALANCING desconhecido "{name}": escolha iterative, none, weighted_count ou weighted_mean.</translation>
     </message>
     <message>
-      <source>The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is {fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, or cover a smaller area.</source>
-      <translation>As faixas exigem pelo menos {need} min de voo no total, mas as baterias dos {fleet} VANTs permitem {capacity} min somadas: seriam necessários pelo menos {uavs} VANTs, e MAX_UAVS é {fleet}. Aumente MAX_UAVS ou MAX_FLIGHT_TIME, ou cubra uma área menor.</translation>
+      <source>The rows need at least {need} min of flight in total, but the {batteries} charged batteries of the {fleet} UAVs allow {capacity} min together: raise BATTERIES (or the fleet table's batteries column), add CHARGERS, raise MAX_UAVS, or cover a smaller area.</source>
+      <translation>As faixas precisam de pelo menos {need} min de voo no total, mas as {batteries} baterias carregadas dos {fleet} VANTs permitem {capacity} min juntas: aumente BATTERIES (ou a coluna batteries da tabela da frota), acrescente CHARGERS, aumente MAX_UAVS ou cubra uma área menor.</translation>
+    </message>
+    <message>
+      <source>The rows need at least {need} min of flight in total, but the batteries of the {fleet} UAVs allow {capacity} min together: at least {uavs} UAVs would be needed, and MAX_UAVS is {fleet}. Raise MAX_UAVS or MAX_FLIGHT_TIME, give each UAV more BATTERIES to swap, or cover a smaller area.</source>
+      <translation>As faixas precisam de pelo menos {need} min de voo no total, mas as baterias dos {fleet} VANTs permitem {capacity} min juntas: seriam necessários pelo menos {uavs} VANTs, e MAX_UAVS é {fleet}. Aumente MAX_UAVS ou MAX_FLIGHT_TIME, dê a cada VANT mais BATTERIES para trocar, ou cubra uma área menor.</translation>
     </message>
     <message>
       <source>Internal error: the plan failed its own check ({problems}). Please report this.</source>
@@ -742,6 +850,46 @@
     <message>
       <source>The {solver} solver failed ({error}); try the other SOLVER.</source>
       <translation>O solver {solver} falhou ({error}); tente o outro SOLVER.</translation>
+    </message>
+    <message>
+      <source>on the line planned</source>
+      <translation>na linha planejada</translation>
+    </message>
+    <message>
+      <source>between two waypoints of its mission</source>
+      <translation>entre dois waypoints da sua missão</translation>
+    </message>
+    <message>
+      <source>The DEM has no elevation under the flight of UAV {k} at minute {minute:.1f} (at {x:.0f}, {y:.0f} in the area's metric frame): give a DEM that covers the base, the area and the way between them.</source>
+      <translation>O DEM não tem elevação sob o voo do VANT {k} no minuto {minute:.1f} (em {x:.0f}, {y:.0f} no referencial métrico da área): forneça um DEM que cubra a base, a área e o caminho entre elas.</translation>
+    </message>
+    <message>
+      <source>UAV {k} would pass {above:.1f} m above the ground at minute {minute:.1f} (at {x:.0f}, {y:.0f} in the area's metric frame, {what}), less than MIN_CLEARANCE {clearance:g} m: raise ALTITUDE, choose TERRAIN_MODE row or follow, or a BASE with clear ground around it and on the way to the area.</source>
+      <translation>O VANT {k} passaria a {above:.1f} m acima do solo no minuto {minute:.1f} (em {x:.0f}, {y:.0f} no referencial métrico da área, {what}), menos que MIN_CLEARANCE {clearance:g} m: aumente ALTITUDE, escolha TERRAIN_MODE row ou follow, ou uma BASE com terreno livre ao redor e no caminho até a área.</translation>
+    </message>
+    <message>
+      <source>raise ALTITUDE, choose TERRAIN_MODE row or follow, or a BASE on higher ground</source>
+      <translation>aumente ALTITUDE, escolha TERRAIN_MODE row ou follow, ou uma BASE em terreno mais alto</translation>
+    </message>
+    <message>
+      <source>raise ALTITUDE</source>
+      <translation>aumente ALTITUDE</translation>
+    </message>
+    <message>
+      <source>raise ALTITUDE or choose TERRAIN_MODE row</source>
+      <translation>aumente ALTITUDE ou escolha TERRAIN_MODE row</translation>
+    </message>
+    <message>
+      <source>Flying ALTITUDE {altitude:g} m in TERRAIN_MODE {mode}, the UAV would come as low as {least:.1f} m above the ground under its footprint, less than MIN_CLEARANCE {clearance:g} m: {fixes}.</source>
+      <translation>Voando a ALTITUDE {altitude:g} m em TERRAIN_MODE {mode}, o VANT chegaria a apenas {least:.1f} m acima do solo sob a sua área imageada, menos que MIN_CLEARANCE {clearance:g} m: {fixes}.</translation>
+    </message>
+    <message>
+      <source>The ground across the rows is too rough to lay them out for one footprint in TERRAIN_MODE {mode}: raise ALTITUDE, or choose TERRAIN_MODE row.</source>
+      <translation>O terreno através das faixas é acidentado demais para dispô-las com uma só largura imageada em TERRAIN_MODE {mode}: aumente ALTITUDE ou escolha TERRAIN_MODE row.</translation>
+    </message>
+    <message>
+      <source>The DEM has no elevation under row {row} (at {x:.0f}, {y:.0f} in the area's metric frame): give a DEM that covers the whole area and its surroundings, with no holes (no-data cells) there.</source>
+      <translation>O DEM não tem elevação sob a faixa {row} (em {x:.0f}, {y:.0f} no referencial métrico da área): forneça um DEM que cubra toda a área e seus arredores, sem buracos (células sem dados) ali.</translation>
     </message>
     <message>
       <source>install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 and later: apt install python3-shapely), or build shapely on the system GEOS: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (needs the GEOS development files, e.g. libgeos-dev)</source>
@@ -816,8 +964,16 @@
       <translation>agricultura</translation>
     </message>
     <message>
+      <source>Optional, with a DEM in TERRAIN_MODE flat: where the UAVs take off, since ALTITUDE is then measured from the ground there, and the rows are spaced for the highest ground under them. Not needed otherwise (the plan's own base is set in 'Plan multi-UAV coverage mission').</source>
+      <translation>Opcional, com um DEM em TERRAIN_MODE flat: de onde os VANTs decolam, pois ALTITUDE é então medida a partir do solo ali, e as faixas são espaçadas para o terreno mais alto sob elas. Desnecessário nos outros casos (a base do plano é definida em 'Planejar missão de cobertura multi-VANT').</translation>
+    </message>
+    <message>
       <source>Where to save the rows: one line per row, in the layer's CRS, with its number, its two ends (node_a, node_b), the sweep line it lies on, its length in metres, the row spacing and the photo count. Load it over imagery to check the coverage before you fly.</source>
       <translation>Onde salvar as faixas: uma linha por faixa, no SRC da camada, com seu número, suas duas extremidades (node_a, node_b), a linha de varredura em que está, seu comprimento em metros, o espaçamento entre faixas e o número de fotos. Carregue-a sobre uma imagem para conferir a cobertura antes de voar.</translation>
+    </message>
+    <message>
+      <source>Launch point (base)</source>
+      <translation>Ponto de lançamento (base)</translation>
     </message>
     <message>
       <source>Coverage rows</source>
@@ -1024,12 +1180,12 @@
       <translation>Onde os VANTs decolam e pousam: clique no mapa ou digite 'x,y [EPSG:código]'. Coloque-o onde a equipe de fato fica: todo voo começa e termina ali, então a ida até a área e a volta contam no tempo de missão e na bateria.</translation>
     </message>
     <message>
-      <source>Where to save the routes: one 3-D line per launched UAV, the path it flies from take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base), with its launch order, name, setup, take-off, flight and landing minutes from mission start, length in metres, rows, battery use (percent of the full endurance), vehicle type, speed, turn radius and reserve.</source>
-      <translation>Onde salvar as rotas: uma linha 3D por VANT lançado, o caminho que ele voa da decolagem ao pouso (subida, curvas, entradas retas, faixas, aproximação; alturas acima da base), com a sua ordem de lançamento, nome, minutos de preparação, decolagem, voo e pouso desde o início da missão, comprimento em metros, faixas, uso da bateria (porcentagem da autonomia total), tipo de veículo, velocidade, raio de curva e reserva.</translation>
+      <source>Where to save the routes: one 3-D line per launched UAV, the path it flies from take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base, or above sea level with a DEM), with its launch order, name, setup, take-off, flight and landing minutes from mission start, length in metres, rows, battery use (percent of the full endurance), vehicle type, speed, turn radius and reserve.</source>
+      <translation>Onde salvar as rotas: uma linha 3-D por VANT lançado, o caminho que ele voa da decolagem ao pouso (subida, curvas, entradas retas, faixas, aproximação; alturas acima da base, ou acima do nível do mar com um DEM), com sua ordem de lançamento, nome, minutos de preparação, decolagem, voo e pouso desde o início da missão, comprimento em metros, faixas, uso da bateria (porcentagem da autonomia total), tipo de veículo, velocidade, raio de curva e reserva.</translation>
     </message>
     <message>
-      <source>Where to save the waypoints of each UAV's mission, in flight order: UAV, sequence, kind (base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run before a row; row_start, camera on; row_end, camera off; lead_out, end of the run after it; approach, start of a fixed wing's landing descent), row, height above the base in metres and minutes from mission start.</source>
-      <translation>Onde salvar os pontos de passagem da missão de cada VANT, na ordem de voo: VANT, sequência, tipo (base; climb, fim da subida após a decolagem de uma asa fixa; lead_in, início do trecho reto antes de uma faixa; row_start, câmera ligada; row_end, câmera desligada; lead_out, fim do trecho reto depois dela; approach, início da descida para pouso de uma asa fixa), faixa, altura acima da base em metros e minutos desde o início da missão.</translation>
+      <source>Where to save the waypoints of each UAV's mission, in flight order: UAV, sequence, kind (base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run before a row; row_start, camera on; terrain, along a terrain-following row; row_end, camera off; lead_out, end of the run after it; approach, start of a fixed wing's landing descent), row, height above the base in metres (the points' Z: above sea level with a DEM) and minutes from mission start.</source>
+      <translation>Onde salvar os waypoints da missão de cada VANT, na ordem de voo: VANT, sequência, tipo (base; climb, fim da subida de decolagem de uma asa fixa; lead_in, início da entrada reta antes de uma faixa; row_start, câmera ligada; terrain, ao longo de uma faixa que segue o terreno; row_end, câmera desligada; lead_out, fim da saída reta depois dela; approach, início da descida de pouso de uma asa fixa), faixa, altura acima da base em metros (o Z dos pontos: acima do nível do mar com um DEM) e minutos desde o início da missão.</translation>
     </message>
     <message>
       <source>Where to save the rows with the UAV that flies each, its place in that UAV's route and the direction flown (forward: from node_a to node_b).</source>
@@ -1050,10 +1206,6 @@
     <message>
       <source>Laying out the coverage rows (eqs. 1–4)…</source>
       <translation>Traçando as faixas de cobertura (eqs. 1–4)…</translation>
-    </message>
-    <message>
-      <source>Launch point (base)</source>
-      <translation>Ponto de lançamento (base)</translation>
     </message>
     <message>
       <source>Planned rows</source>
@@ -1802,6 +1954,94 @@
     <message>
       <source>Altitude layers: UAVs at {low:g}–{high:g} m (one layer each; the rows are laid out for {low:g} m, so the higher ones overlap more){detail}.</source>
       <translation>Camadas de altitude: VANTs a {low:g}–{high:g} m (uma camada cada; as faixas são traçadas para {low:g} m, de modo que as fotos dos mais altos se sobrepõem mais){detail}.</translation>
+    </message>
+    <message>
+      <source>Flat: one altitude above the base</source>
+      <translation>Plano: uma altura acima da base</translation>
+    </message>
+    <message>
+      <source>One altitude above sea level per row</source>
+      <translation>Uma altitude acima do nível do mar por faixa</translation>
+    </message>
+    <message>
+      <source>Terrain following along each row</source>
+      <translation>Seguindo o terreno ao longo de cada faixa</translation>
+    </message>
+    <message>
+      <source>Optional: a raster of the ground's elevation in metres above sea level (SRTM, Copernicus DEM, a drone survey's DSM) covering the area, the base and the way between them, in any CRS. With it the plan knows the ground: the rows are spaced for the footprint where the UAV is lowest above the ground, every flown line is checked against MIN_CLEARANCE, and the layers and the KML give heights above sea level. Empty: the ground is taken as flat at the base's level.</source>
+      <translation>Opcional: um raster da elevação do solo em metros acima do nível do mar (SRTM, Copernicus DEM, o MDS de um levantamento com drone) cobrindo a área, a base e o caminho entre elas, em qualquer SRC. Com ele o plano conhece o terreno: as faixas são espaçadas para a largura imageada onde o VANT fica mais baixo sobre o solo, cada linha voada é verificada contra MIN_CLEARANCE, e as camadas e o KML dão alturas acima do nível do mar. Vazio: o solo é tomado como plano, no nível da base.</translation>
+    </message>
+    <message>
+      <source>How the altitude follows the ground (with a DEM). Flat (the default): ALTITUDE above the base everywhere; where the ground is higher than the base the photos shrink, so the rows are spaced for the highest ground. One altitude per row: each row flown level at ALTITUDE above the highest ground under its photos (the easiest for the autopilot, coarser pixels over valleys). Terrain following: waypoints along each row at most TERRAIN_SPACING apart, at ALTITUDE above the DEM (one pixel size everywhere; a fixed wing flies higher where the ground is steeper than it can climb).</source>
+      <translation>Como a altura acompanha o terreno (com um DEM). Plano (o padrão): ALTITUDE acima da base em todo lugar; onde o solo é mais alto que a base as fotos encolhem, então as faixas são espaçadas para o terreno mais alto. Uma altitude por faixa: cada faixa voada nivelada a ALTITUDE acima do terreno mais alto sob as suas fotos (o mais simples para o piloto automático, pixels maiores sobre os vales). Seguindo o terreno: waypoints ao longo de cada faixa a no máximo TERRAIN_SPACING uns dos outros, a ALTITUDE acima do DEM (um só tamanho de pixel em todo lugar; uma asa fixa voa mais alto onde o terreno é mais íngreme do que ela consegue subir).</translation>
+    </message>
+    <message>
+      <source>Greatest distance between two points where the DEM is read, in metres: along and across the rows' photos, along every flown line for the clearance check, and between two waypoints of a terrain-following row. Shorter follows the ground more closely with more waypoints. Typical: the DEM's cell size to 30 m; the default is 20 m.</source>
+      <translation>Maior distância entre dois pontos onde o DEM é lido, em metros: ao longo e através das fotos das faixas, ao longo de cada linha voada para a verificação da distância ao solo, e entre dois waypoints de uma faixa que segue o terreno. Menor segue o terreno mais de perto, com mais waypoints. Típico: do tamanho da célula do DEM a 30 m; o padrão é 20 m.</translation>
+    </message>
+    <message>
+      <source>The least height above the ground, in metres, anywhere in flight but the take-off and the landing at the base (with a DEM): a plan that would come lower (over a hill between the base and the area, say) stops with a message saying where. Mind trees, masts and the DEM's own error. Typical: 30–50 m; the default is 30 m.</source>
+      <translation>A menor altura acima do solo, em metros, em qualquer ponto do voo exceto a decolagem e o pouso na base (com um DEM): um plano que passaria mais baixo (sobre um morro entre a base e a área, por exemplo) para com uma mensagem dizendo onde. Considere árvores, torres e o erro do próprio DEM. Típico: 30–50 m; o padrão é 30 m.</translation>
+    </message>
+    <message>
+      <source>Elevation model (DEM)</source>
+      <translation>Modelo de elevação (DEM)</translation>
+    </message>
+    <message>
+      <source>Terrain mode</source>
+      <translation>Modo de terreno</translation>
+    </message>
+    <message>
+      <source>Terrain sampling distance (m)</source>
+      <translation>Distância de amostragem do terreno (m)</translation>
+    </message>
+    <message>
+      <source>Minimum clearance above the ground (m)</source>
+      <translation>Distância mínima ao solo (m)</translation>
+    </message>
+    <message>
+      <source>TERRAIN_MODE flat measures ALTITUDE from the base: give BASE, or choose TERRAIN_MODE row or follow.</source>
+      <translation>TERRAIN_MODE flat mede ALTITUDE a partir da base: forneça BASE, ou escolha TERRAIN_MODE row ou follow.</translation>
+    </message>
+    <message>
+      <source>Terrain ({mode}): the base's ground at {base:.1f} m above sea level; the rows and the photo spacing are laid out for the least height above the ground under the photos, {layout:.1f} m (ALTITUDE {altitude:g} m); the UAV flies {low:.1f} to {high:.1f} m above the ground right under it.</source>
+      <translation>Terreno ({mode}): o solo da base a {base:.1f} m acima do nível do mar; as faixas e o espaçamento das fotos são dispostos para a menor altura acima do solo sob as fotos, {layout:.1f} m (ALTITUDE {altitude:g} m); o VANT voa de {low:.1f} a {high:.1f} m acima do solo logo abaixo dele.</translation>
+    </message>
+    <message>
+      <source>The DEM ({name}) does not cover the area: give a DEM of the area and its surroundings.</source>
+      <translation>O DEM ({name}) não cobre a área: forneça um DEM da área e de seus arredores.</translation>
+    </message>
+    <message>
+      <source>The DEM is read with cells of {x:g} × {y:g} (its own units) around the area, coarser than its own: clip it to the area for its full detail.</source>
+      <translation>O DEM é lido com células de {x:g} × {y:g} (nas suas unidades) ao redor da área, mais grossas que as suas: recorte-o para a área para ter todo o seu detalhe.</translation>
+    </message>
+    <message>
+      <source>The DEM ({name}) could not be read.</source>
+      <translation>Não foi possível ler o DEM ({name}).</translation>
+    </message>
+    <message>
+      <source>The DEM ({name}) has no valid CRS: assign it its CRS (Layer Properties ▸ Source) or reproject it.</source>
+      <translation>O DEM ({name}) não tem SRC válido: atribua o seu SRC (Propriedades da camada ▸ Fonte) ou reprojete-o.</translation>
+    </message>
+    <message>
+      <source>Ground sample distance from {finest:.2f} to {coarsest:.2f} cm/px over the terrain.</source>
+      <translation>Distância de amostragem no solo de {finest:.2f} a {coarsest:.2f} cm/px sobre o terreno.</translation>
+    </message>
+    <message>
+      <source>Least height above the ground in flight (off the take-off and landing): {least:.1f} m (MIN_CLEARANCE {clearance:g} m).</source>
+      <translation>Menor altura acima do solo em voo (fora da decolagem e do pouso): {least:.1f} m (MIN_CLEARANCE {clearance:g} m).</translation>
+    </message>
+    <message>
+      <source>TERRAIN_MODE {mode} needs the ground's elevation: give a DEM, or choose TERRAIN_MODE flat.</source>
+      <translation>TERRAIN_MODE {mode} precisa da elevação do solo: forneça um DEM, ou escolha TERRAIN_MODE flat.</translation>
+    </message>
+    <message>
+      <source>The DEM ({name}) has no elevation at the base: give a DEM that covers BASE too.</source>
+      <translation>O DEM ({name}) não tem elevação na base: forneça um DEM que cubra a BASE também.</translation>
+    </message>
+    <message>
+      <source>UAV {k} flies up to {excess:.1f} m higher than its altitude above the ground over rows steeper than it can climb or descend at its speed (eq. 42).</source>
+      <translation>O VANT {k} voa até {excess:.1f} m acima da sua altura sobre o solo nas faixas mais íngremes do que ele consegue subir ou descer na sua velocidade (eq. 42).</translation>
     </message>
   </context>
 </TS>
