@@ -278,3 +278,57 @@ def test_full_layers_fly_each_uav_its_own_step_above_the_ground(hill_dem):
             assert above == pytest.approx(np.full(len(z), ALTITUDE + 10 * (k - 1)), abs=1.0)
             layers.add(k)
     assert len(layers) >= 2
+
+
+def write_geographic_dem(path, ground, margin=1500.0):
+    """The same ground as a Float32 GeoTIFF in EPSG:4326 (cells of about 5 m), sampled at its cells' centres
+    through their UTM positions."""
+    to_lonlat = Transformer.from_crs(CRS, "EPSG:4326", always_xy=True)
+    to_utm = Transformer.from_crs("EPSG:4326", CRS, always_xy=True)
+    (west, east), (south, north) = (np.array(v) for v in to_lonlat.transform(
+        [X0 - margin, X0 + SIZE + margin], [Y0 - margin, Y0 + SIZE + margin]))
+    cell = 5e-5
+    cols, rows = int((east - west) / cell), int((north - south) / cell)
+    lon = west + cell * (np.arange(cols) + 0.5)
+    lat = north - cell * (np.arange(rows) + 0.5)
+    x, y = to_utm.transform(*np.meshgrid(lon, lat))
+    dataset = gdal.GetDriverByName("GTiff").Create(str(path), cols, rows, 1, gdal.GDT_Float32)
+    dataset.SetGeoTransform((west, cell, 0.0, north, 0.0, -cell))
+    reference = osr.SpatialReference()
+    reference.ImportFromEPSG(4326)
+    dataset.SetProjection(reference.ExportToWkt())
+    dataset.GetRasterBand(1).WriteArray(ground(x, y).astype(np.float32))
+    del dataset
+    return str(path)
+
+
+def test_a_dem_in_another_crs_is_sampled_through_the_transformation(plugin, tmp_path):
+    dem = write_geographic_dem(tmp_path / "hill4326.tif", hill)
+    _, routes, waypoints = plan(tmp_path, dem, 2, MULTIROTOR)
+    for line, rows in rows_flown(routes, waypoints):
+        for a, b in rows:
+            xy, z = heights_along(line, a, b)
+            assert z - hill(xy[:, 0], xy[:, 1]) == pytest.approx(np.full(len(z), ALTITUDE), abs=1.0)
+
+
+def test_flat_mode_flies_altitude_above_the_base_in_metres_above_sea_level(hill_dem):
+    out, dem = hill_dem
+    result, routes, waypoints = plan(out, dem, 0, MULTIROTOR, ALTITUDE=120)
+    base_ground = float(hill(X0 - 100, Y0 - 100))
+    for line, rows in rows_flown(routes, waypoints):
+        for a, b in rows:
+            _, z = heights_along(line, a, b)
+            assert z == pytest.approx(np.full(len(z), base_ground + 120.0), abs=1e-3)
+    ratio = PAPER_CAMERA["SENSOR_WIDTH"] / PAPER_CAMERA["FOCAL_LENGTH"]
+    assert result["FOOTPRINT_WIDTH"] == pytest.approx((120 + base_ground - BASE_GROUND - HILL) * ratio,
+                                                      rel=2e-3)
+
+
+def test_coverage_rows_in_flat_mode_without_a_base_names_base(hill_dem):
+    _, dem = hill_dem
+    with pytest.raises(QgsProcessingException, match="BASE"):
+        processing.run("uavcoverage:coveragerows", {"INPUT": area(), **PAPER_CAMERA, "DEM": dem,
+                                                    "TERRAIN_MODE": 0, "OUTPUT": "memory:"})
+    follow = processing.run("uavcoverage:coveragerows", {"INPUT": area(), **PAPER_CAMERA, "DEM": dem,
+                                                         "TERRAIN_MODE": 2, "OUTPUT": "memory:"})
+    assert follow["ROW_COUNT"] > 0  # the other modes need no base
