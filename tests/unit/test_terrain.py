@@ -275,3 +275,29 @@ def test_mission_files_with_a_dem_are_above_sea_level_for_both_readers(tmp_path)
     items = [item for item in plan["items"] if item["command"] in (16, 21, 22)]
     assert {(item["frame"], item["AltitudeMode"]) for item in items} == {(0, 2)}
     assert [item["params"][6] for item in items if item["command"] == 16] == pytest.approx(flown)
+
+
+def test_the_line_the_mission_commands_is_checked_where_the_autopilot_would_dip_below_the_plan():
+    """A multirotor flies level over a 10 m ridge and drops on the spot to a row 50 m lower; an autopilot
+    given only the two waypoints descends along the whole leg, 25 m over the ridge: refused."""
+    rows = (Row(1, (0.0, 0.0), (0.0, 300.0), 1, profile=((0.0, 0.0), (300.0, 0.0))),
+            Row(2, (600.0, 0.0), (600.0, 300.0), 2, profile=((0.0, -50.0), (300.0, -50.0))))
+
+    def elevation(x, y):
+        x = np.asarray(x, dtype=float)
+        return 500.0 + np.where(x > 450.0, -50.0, 0.0) + np.where((x > 280.0) & (x < 320.0), 10.0, 0.0) \
+            + 0.0 * np.asarray(y)
+    terrain = Terrain(elevation, 500.0, FOLLOW, 5.0, 30.0)
+    model = FlightModel(vehicle_type=MULTIROTOR, lead_in_m=5.0, climb_rate_ms=2.5, descent_rate_ms=1.5,
+                        acceleration_ms2=2.5, altitude_m=60.0)
+    plan = plan_mission(rows, (-200.0, 150.0), Fleet((Uav("UAV 1", 10.0, 40 * 60.0, model),), 1, 60.0),
+                        SolveOptions(time_limit_s=5))
+    points = np.array(plan.routes[0].flown.points)
+    steps = np.linspace(0, 1, 200)[:, None]
+    inner = points[1:-1]  # without the vertical take-off and landing over the base
+    dense = np.concatenate([a + steps * (b - a) for a, b in zip(inner, inner[1:])])
+    clear = dense[:, 2] - (elevation(dense[:, 0], dense[:, 1]) - 500.0)
+    assert clear.min() >= 30.0 - 1e-6  # the line planned keeps MIN_CLEARANCE
+    with pytest.raises(PlanningError, match="between two waypoints of its mission") as error:
+        check_clearance(plan.routes, terrain)
+    assert error.value.parameter == "MIN_CLEARANCE"
