@@ -301,3 +301,16 @@ def test_the_line_the_mission_commands_is_checked_where_the_autopilot_would_dip_
     with pytest.raises(PlanningError, match="between two waypoints of its mission") as error:
         check_clearance(plan.routes, terrain)
     assert error.value.parameter == "MIN_CLEARANCE"
+
+
+def test_a_sampling_too_fine_for_the_area_is_refused_naming_terrain_spacing():
+    def big(height):
+        rows = tuple(Row(i + 1, (0.0, 70.0 * i), (20000.0, 70.0 * i), i + 1) for i in range(200))
+        return Decomposition(rows, 100.0, 200, 70.0, 14000.0, 90.0, "exact")
+    fine = replace(tilted(FOLLOW), spacing_m=1.0)
+    with pytest.raises(PlanningError) as error:
+        lay_out_over_terrain(big, fine, 100.0, lambda h: 100.0)
+    assert error.value.parameter == "TERRAIN_SPACING"
+    least = int(str(error.value).split("TERRAIN_SPACING to ")[1].split(" m")[0])
+    rows = big(100.0).rows  # the spacing it names does fit (the lay-out's own count of samples)
+    assert sum((r.length / least + 2) * (100.0 / least + 3) for r in rows) <= 20_000_000

@@ -18,6 +18,8 @@ MAX_ROUNDS = 8
 """Lay-outs tried until the rows' own footprints show no less height above the ground than planned for."""
 MARGIN_M = 0.1
 """Below the least height found, the next lay-out is planned for this much less (so it converges)."""
+MAX_SAMPLES = 20_000_000
+"""The most DEM samples under the rows' footprints one lay-out may take (about 0.5 GB of arrays)."""
 
 
 def steps(length_m: float, spacing_m: float) -> np.ndarray:
@@ -103,6 +105,19 @@ def _too_low(terrain: Terrain, altitude_m: float, least_m: float) -> PlanningErr
         "MIN_CLEARANCE")
 
 
+def _check_sample_count(decomposition: Decomposition, terrain: Terrain, width_m: float) -> None:
+    """Refuse, naming TERRAIN_SPACING, a sampling of the footprints finer than :data:`MAX_SAMPLES` allows."""
+    area = sum(row.length for row in decomposition.rows) * width_m
+    count = sum((row.length / terrain.spacing_m + 2) * (width_m / terrain.spacing_m + 3)
+                for row in decomposition.rows)
+    if count > MAX_SAMPLES:
+        raise PlanningError(tr("Sampling the DEM every {spacing:g} m under the photos of these rows would "
+                               "take {count:.0f} million points: raise TERRAIN_SPACING to {least:.0f} m or "
+                               "more.").format(spacing=terrain.spacing_m, count=count / 1e6,
+                                               least=ceil((area / MAX_SAMPLES) ** 0.5 * 1.5)),
+                            "TERRAIN_SPACING")
+
+
 def lay_out_over_terrain(decompose: Callable[[float], Decomposition], terrain: Terrain, altitude_m: float,
                          footprint_width: Callable[[float], float]) -> TerrainRows:
     """Rows whose footprint is that of the least height above the ground under any of them (eq. 45).
@@ -116,6 +131,7 @@ def lay_out_over_terrain(decompose: Callable[[float], Decomposition], terrain: T
     height = altitude_m
     for _ in range(MAX_ROUNDS):
         decomposition = decompose(height)
+        _check_sample_count(decomposition, terrain, footprint_width(height))
         footprints = [footprint_ground(row, terrain, footprint_width(height)) for row in decomposition.rows]
         heights = [_heights(terrain.mode, altitude_m, footprint) for footprint in footprints]
         least = min((float((z - f.highest).min()) for z, f in zip(heights, footprints)), default=height)
