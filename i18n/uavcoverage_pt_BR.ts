@@ -892,6 +892,10 @@
       <translation>O DEM não tem elevação sob a faixa {row} (em {x:.0f}, {y:.0f} no referencial métrico da área): forneça um DEM que cubra toda a área e seus arredores, sem buracos (células sem dados) ali.</translation>
     </message>
     <message>
+      <source>Sampling the DEM every {spacing:g} m under the photos of these rows would take {count:.0f} million points: raise TERRAIN_SPACING to {least:.0f} m or more.</source>
+      <translation>Amostrar o DEM a cada {spacing:g} m sob as fotos destas faixas exigiria {count:.0f} milhões de pontos: aumente TERRAIN_SPACING para {least:.0f} m ou mais.</translation>
+    </message>
+    <message>
       <source>install your distribution's shapely 2 where it has one (Debian 13 and later, Ubuntu 24.04 and later: apt install python3-shapely), or build shapely on the system GEOS: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (needs the GEOS development files, e.g. libgeos-dev)</source>
       <translation>instale o shapely 2 da sua distribuição, onde houver (Debian 13 ou mais novo, Ubuntu 24.04 ou mais novo: apt install python3-shapely), ou compile o shapely sobre o GEOS do sistema: python3 -m pip install --user --no-binary shapely "shapely&gt;=2,&lt;3" (requer os arquivos de desenvolvimento do GEOS, por exemplo libgeos-dev)</translation>
     </message>
