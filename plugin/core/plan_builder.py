@@ -12,8 +12,9 @@ space-time conflicts are a post-step on the built routes, whose cost the plan sh
 1. **Landing slots**: in the order they arrive, each UAV lands at least ``landing_interval_s`` after the one
    before; one that arrives sooner holds at its hold point (the start of its approach, at its own altitude)
    for the difference — a fixed wing whole turns of its turn circle, a multirotor hovering. The hold counts in
-   its flight time and its battery, and, when a sortie follows, delays the swap after it: the timeline is
-   recomputed until the holds no longer change.
+   its flight time and its battery; where it would not fit the battery (a sortie planned to its limit) the
+   take-off waits on the ground instead. A hold or a wait delays the swap after it when a sortie follows: the
+   timeline is recomputed after each change, until none is needed.
 2. **Conflicts** (:mod:`.mission.separation`) left after that: the flight of the first conflict that takes
    off later takes off later by the conflict's length (and every later take-off keeps the launch interval
    after it), then the slots and the check are done again, up to :data:`MAX_ROUNDS` times.
@@ -50,6 +51,8 @@ from .routing.graph import end_node, path_time, position_of
 from .sorties.schedule import FlightKey, Timeline, timeline
 
 MAX_ROUNDS = 50
+ROUNDS_PER_FLIGHT = 10
+"""Re-timings allowed: :data:`MAX_ROUNDS`, or this many per flight when there are more (sorties)."""
 SLOT_MARGIN_S = 1e-6
 
 
@@ -142,28 +145,35 @@ class PlanBuilder:
 
 
 def _slotted_holds(builder: PlanBuilder, line: Timeline, holds: dict[FlightKey, float],
-                   interval_s: float) -> bool:
-    """Raise the holds so that landings, in arrival order, are ``interval_s`` apart; True if any changed."""
+                   not_before: dict[FlightKey, float], interval_s: float) -> bool:
+    """Raise the holds so that landings, in arrival order, are ``interval_s`` apart; where the hold would
+    not fit the battery, hold the take-off back on the ground instead. True if anything changed."""
     arrivals = {key: line.landings[key] - holds[key] for key in holds}
     order = sorted(arrivals, key=lambda key: (arrivals[key], builder.numbers[key[0]], key[1]))
-    changed, previous = False, None
+    previous = None
     for key in order:
         land = arrivals[key] + holds[key]
         if previous is not None and land < previous + interval_s - SLOT_MARGIN_S:
-            needed = builder.hold_for(key, previous + interval_s - arrivals[key])
+            wait = previous + interval_s - arrivals[key]
+            needed = builder.hold_for(key, wait)
+            if builder.flight_s(key) + needed > builder.fleet.uavs[key[0]].usable_flight_s * (1 + 1e-9):
+                not_before[key] = line.takeoffs[key] + wait - holds[key]
+                holds[key] = 0.0
+                return True
             if needed > holds[key] + SLOT_MARGIN_S:
-                holds[key], changed = needed, True
-            land = arrivals[key] + holds[key]
+                holds[key] = needed
+                return True
         previous = land
-    return changed
+    return False
 
 
 def _slotted(builder: PlanBuilder, holds: dict[FlightKey, float], not_before: dict[FlightKey, float],
              interval_s: float) -> Timeline:
-    """The timeline once every landing has its slot (holds only grow; a hold may delay a later sortie)."""
-    for _ in range(MAX_ROUNDS):
+    """The timeline once every landing has its slot (holds only grow, or a take-off is held back; either
+    may delay a later sortie: each change is followed by a new timeline)."""
+    for _ in range(max(MAX_ROUNDS, ROUNDS_PER_FLIGHT * len(holds))):
         line = builder.timeline(holds, not_before)
-        if not _slotted_holds(builder, line, holds, interval_s):
+        if not _slotted_holds(builder, line, holds, not_before, interval_s):
             return line
     raise PlanningError(tr("The landings could not be spaced {interval:g} s apart within {rounds} "
                            "re-timings: lower LANDING_INTERVAL.").format(
@@ -181,7 +191,8 @@ def spaced_routes(builder: PlanBuilder,
     start = max(route.land_s for route in unspaced)
     if rules is None:
         return unspaced, Spacing(start, None), line
-    for _ in range(MAX_ROUNDS):
+    rounds = max(MAX_ROUNDS, ROUNDS_PER_FLIGHT * len(builder.order))
+    for _ in range(rounds):
         line = _slotted(builder, holds, not_before, rules.landing_interval_s)
         routes = builder.routes(line, holds)
         report = separation_report(routes, rules.separation_m, rules.altitude_step_m)
@@ -196,7 +207,7 @@ def spaced_routes(builder: PlanBuilder,
     else:
         raise PlanningError(tr("The UAVs could not be kept {distance:g} m apart within {rounds} re-timings: "
                                "raise ALTITUDE_STEP, lower SEPARATION or fly fewer UAVs (MAX_UAVS).").format(
-            distance=rules.separation_m, rounds=MAX_ROUNDS), "SEPARATION")
+            distance=rules.separation_m, rounds=rounds), "SEPARATION")
     for route in routes:
         if route.flight_time_s > route.uav.usable_flight_s * (1 + 1e-9):
             raise PlanningError(tr("UAV {k} would hold {hold:.0f} s for its landing slot and then fly "

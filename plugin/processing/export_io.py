@@ -29,7 +29,7 @@ from .fields import FLIGHT_MODEL_ROUTE_FIELDS, ROUTE_FIELDS, WAYPOINT_FIELDS
 
 INTEGER_TEXT = re.compile(r"^\s*[+-]?\d{1,18}\s*$")
 """Text a field of integers may hold instead of a number ("2"): converted; anything else is refused."""
-OPTIONAL_ROUTE_FIELDS = ("trigger_m", *FLIGHT_MODEL_ROUTE_FIELDS)
+OPTIONAL_ROUTE_FIELDS = ("trigger_m", "sortie", *FLIGHT_MODEL_ROUTE_FIELDS)
 """Route fields a layer may lack: written by older versions (the photo spacing, the flight model)."""
 GEOMETRY_KINDS = {"ROUTES": GEOMETRY_LINE, "WAYPOINTS": GEOMETRY_POINT, "AREA": GEOMETRY_POLYGON}
 
@@ -137,12 +137,19 @@ def _to_wgs84(source, context) -> QgsCoordinateTransform:
                                   context.transformContext())
 
 
-def _waypoints_by_uav(source, context) -> dict[int, list[ExportWaypoint]]:
+def _sortie(feature, has_sortie: bool, parameter: str) -> int:
+    """The feature's sortie (issue 17); a layer written before sorties: 1."""
+    return _integer(feature, "sortie", parameter) if has_sortie else 1
+
+
+def _waypoints_by_uav(source, context) -> dict[tuple[int, int], list[ExportWaypoint]]:
+    """The waypoints of each (UAV, sortie), in sequence."""
     transform = _to_wgs84(source, context)
-    by_uav: dict[int, list[ExportWaypoint]] = {}
+    by_uav: dict[tuple[int, int], list[ExportWaypoint]] = {}
+    has_sortie = "sortie" in source.fields().names()
     for feature in source.getFeatures():
         point = transform.transform(_waypoint_point(feature))
-        uav = _integer(feature, "uav", "WAYPOINTS")
+        uav = (_integer(feature, "uav", "WAYPOINTS"), _sortie(feature, has_sortie, "WAYPOINTS"))
         by_uav.setdefault(uav, []).append(ExportWaypoint(
             _integer(feature, "seq", "WAYPOINTS"), point.x(), point.y(),
             _number(feature, "alt_m", "WAYPOINTS"), _text(feature, "kind", "WAYPOINTS"),
@@ -205,21 +212,22 @@ def _flown_path(feature, transform) -> tuple:
 
 def _route_record(feature, points, names, transform) -> ExportRoute:
     uav = _integer(feature, "uav", "ROUTES")
-    if uav not in points:
-        raise PlanningError(tr("WAYPOINTS has no waypoint of UAV {k}: give the waypoints of the same "
-                               "plan as ROUTES.").format(k=uav), "WAYPOINTS")
-    return ExportRoute(uav, _text(feature, "name", "ROUTES"), uav_color(uav), tuple(points[uav]),
+    sortie = _sortie(feature, "sortie" in names, "ROUTES")
+    if (uav, sortie) not in points:
+        raise PlanningError(tr("WAYPOINTS has no waypoint of UAV {k}, sortie {s}: give the waypoints of the "
+                               "same plan as ROUTES.").format(k=uav, s=sortie), "WAYPOINTS")
+    return ExportRoute(uav, _text(feature, "name", "ROUTES"), uav_color(uav), tuple(points[(uav, sortie)]),
                        _number(feature, "launch_min", "ROUTES"), _number(feature, "land_min", "ROUTES"),
                        _number(feature, "flight_min", "ROUTES"), _number(feature, "battery_pct", "ROUTES"),
                        _number(feature, "length_m", "ROUTES"),
                        vehicle_type=_vehicle(feature, "vehicle" in names),
                        speed_ms=_positive_speed(feature, "speed_ms" in names),
-                       path=_flown_path(feature, transform))
+                       path=_flown_path(feature, transform), sortie=sortie)
 
 
 def mission_from_layers(routes, waypoints, context, title: str, area=None) -> ExportMission:
     _require_fields(routes, [spec for spec in ROUTE_FIELDS if spec[0] not in OPTIONAL_ROUTE_FIELDS], "ROUTES")
-    _require_fields(waypoints, WAYPOINT_FIELDS, "WAYPOINTS")
+    _require_fields(waypoints, [spec for spec in WAYPOINT_FIELDS if spec[0] != "sortie"], "WAYPOINTS")
     _require_geometry_kind(routes, "ROUTES")
     _require_geometry_kind(waypoints, "WAYPOINTS")
     rings = area_rings(area, context)
@@ -238,7 +246,7 @@ def mission_from_layers(routes, waypoints, context, title: str, area=None) -> Ex
             speeds.add(round(record.length_m / (60.0 * record.flight_min), 6))
     if not records:
         raise PlanningError(tr("ROUTES has no route: plan a mission first."), "ROUTES")
-    records.sort(key=lambda record: record.uav)
+    records.sort(key=lambda record: (record.uav, record.sortie))
     first = records[0].waypoints[0]
     return ExportMission(title=title, base=(first.lon, first.lat), routes=tuple(records), area_rings=rings,
                          trigger_distance_m=triggers.pop() if len(triggers) == 1 else None,

@@ -1,5 +1,6 @@
 """The fleet and solver parameters of ``planmission`` and how they become a core Fleet/SolveOptions."""
 
+import math
 from dataclasses import replace
 
 from qgis.core import (
@@ -23,6 +24,26 @@ MAX_FLEET = 100
 """The most UAVs one plan takes (MAX_UAVS, FLEET rows): far beyond any crew, and a plan stays quick."""
 VEHICLE_COLUMN = "vehicle_type"
 """Optional FLEET column: fixed_wing or multirotor per UAV (VEHICLE_TYPE where absent or empty)."""
+BATTERIES_COLUMN = "batteries"
+"""Optional FLEET column: charged batteries per UAV (BATTERIES where absent or empty)."""
+MAX_BATTERIES = 50
+MAX_CHARGERS = 100
+
+
+def _empty(cell) -> bool:
+    return cell in (None, "") or str(cell) == "NULL"
+
+
+def _battery_count(cell, row: int) -> int:
+    """A FLEET row's batteries: a whole number from 1 to :data:`MAX_BATTERIES`, else a clear refusal."""
+    try:
+        count = float(cell)
+    except (TypeError, ValueError):
+        count = math.nan
+    if not (count.is_integer() and 1 <= count <= MAX_BATTERIES):
+        raise PlanningError(tr("FLEET row {row}: batteries must be a whole number from 1 to {limit}, got "
+                               "{value}.").format(row=row, limit=MAX_BATTERIES, value=cell), "FLEET")
+    return int(count)
 
 
 def add_fleet_parameters(alg) -> None:
@@ -45,17 +66,20 @@ def add_fleet_parameters(alg) -> None:
                "not counted. BATTERY_RESERVE is kept back from it: no route is planned longer than the rest. "
                "Typical: "
                "20–30 min for a multirotor (the default is 30 min), 45–90 min for a fixed wing."))
+    add_battery_parameters(alg)
     alg.add(QgsProcessingParameterNumber("SPEED", tr("Flight speed (m/s)"), NUMBER_DOUBLE, 15.0,
                                          minValue=0.0),
             tr("Ground speed of every UAV along the rows and between them, in metres per second; keep it "
                "slow enough for sharp photos at your shutter speed. Typical: 5–12 m/s for a multirotor, "
                "15–20 m/s for a small fixed wing (the default is 15 m/s)."))
     alg.add(QgsProcessingParameterFeatureSource("FLEET", tr("Fleet table"), [SOURCE_TABLE], optional=True),
-            tr("Optional table for a mixed fleet, one row per UAV in launch order, with columns name, "
-               "speed_ms (m/s) and max_flight_min (minutes of battery) and, optionally, vehicle_type "
-               "(fixed_wing or multirotor), e.g. a CSV file of your aircraft. When given it replaces UAVs "
-               "available, flight speed and battery endurance (and VEHICLE_TYPE where the column is "
-               "filled); each UAV's turn radius and lead-in follow from its own speed."))
+            tr("Optional table for a mixed fleet, one row per UAV, with columns name, speed_ms (m/s) and "
+               "max_flight_min (minutes of battery) and, optionally, vehicle_type (fixed_wing or "
+               "multirotor) and batteries (charged batteries for that UAV), e.g. a CSV file of your "
+               "aircraft. When given it replaces UAVs available, flight speed and battery endurance (and "
+               "VEHICLE_TYPE and BATTERIES where the column is filled); each UAV's turn radius and lead-in "
+               "follow from its own speed. The plan chooses the launch order itself: sorting the table "
+               "differently gives the same plan."))
     alg.add(QgsProcessingParameterBoolean("AVOID_DIAGONALS", tr("Avoid crossing the area between rows"),
                                           True),
             tr("After each row the UAV turns to a row end on the same side of the area (or flies home), "
@@ -93,26 +117,52 @@ def add_fleet_parameters(alg) -> None:
                "large surveys sooner."), advanced=True)
 
 
-def read_fleet_table(source, flight) -> tuple[Uav, ...]:
+def add_battery_parameters(alg) -> None:
+    """BATTERIES, SWAP_TIME, CHARGERS and CHARGE_TIME (issue 17): several sorties per UAV."""
+    alg.add(QgsProcessingParameterNumber("BATTERIES", tr("Charged batteries per UAV"), NUMBER_INTEGER, 1,
+                                         minValue=1, maxValue=MAX_BATTERIES),
+            tr("How many charged batteries each UAV has at the base. With more than one, a UAV may land, "
+               "have its battery swapped by an operator and fly again (a new sortie), as crews fly large "
+               "fields; the plan chooses how many sorties each UAV flies, which rows each sortie covers and "
+               "who swaps when. Typical: 1 (the default: one flight per UAV, the paper's problem) to 6."))
+    alg.add(QgsProcessingParameterNumber("SWAP_TIME", tr("Battery swap time (min)"), NUMBER_DOUBLE, 3.0,
+                                         minValue=0.0),
+            tr("Minutes one operator needs, after a UAV has landed, to check it, swap its battery and "
+               "launch it again. Only used when UAVs fly more than one sortie. Typical: 2–5 min (the "
+               "default is 3 min)."))
+    alg.add(QgsProcessingParameterNumber("CHARGERS", tr("Field chargers"), NUMBER_INTEGER, 0, minValue=0,
+                                         maxValue=MAX_CHARGERS),
+            tr("Chargers at the base, each charging one battery at a time: a spent battery goes on a charger "
+               "when it comes out of its UAV and can fly again once charged, so a UAV may fly more sorties "
+               "than it has batteries. 0 (the default): no charging in the field."), advanced=True)
+    alg.add(QgsProcessingParameterNumber("CHARGE_TIME", tr("Charge time (min)"), NUMBER_DOUBLE, 60.0,
+                                         minValue=0.0),
+            tr("Minutes a charger needs to charge one spent battery. Only used with CHARGERS. Typical: "
+               "45–90 min (the default is 60 min)."), advanced=True)
+
+
+def read_fleet_table(source, flight, batteries: int = 1) -> tuple[Uav, ...]:
     """The FLEET rows as UAVs; ``flight(vehicle_type or None, speed)`` gives each its flight model."""
     names = [field.name() for field in source.fields()]
     absent = [column for column in FLEET_COLUMNS if column not in names]
     if absent:
         raise PlanningError(tr("FLEET lacks the column(s) {columns}; it needs name, speed_ms and "
                                "max_flight_min.").format(columns=", ".join(absent)), "FLEET")
-    typed = VEHICLE_COLUMN in names
+    typed, counted = VEHICLE_COLUMN in names, BATTERIES_COLUMN in names
     uavs = []
     for number, feature in enumerate(source.getFeatures(), start=1):
         name, speed, battery_min = (feature[column] for column in FLEET_COLUMNS)
         cell = feature[VEHICLE_COLUMN] if typed else None
-        vehicle = None if cell in (None, "") or str(cell) == "NULL" else vehicle_type_of(cell, number)
+        vehicle = None if _empty(cell) else vehicle_type_of(cell, number)
+        count = batteries if not counted or _empty(feature[BATTERIES_COLUMN]) else \
+            _battery_count(feature[BATTERIES_COLUMN], number)
         try:
             speed_ms, battery_s = float(speed), seconds(battery_min)
         except (TypeError, ValueError):
             raise PlanningError(tr("FLEET row {row}: speed_ms and max_flight_min must be numbers.").format(
                 row=number), "FLEET") from None
         uavs.append(Uav(str(name) if name not in (None, "") else f"UAV {number}", speed_ms, battery_s,
-                        *flight(vehicle, speed_ms)))
+                        *flight(vehicle, speed_ms), batteries=count))
     if not uavs:
         raise PlanningError(tr("FLEET is empty: give one row per UAV, or leave it out to use UAVs available, "
                                "speed and battery endurance."), "FLEET")
@@ -138,14 +188,15 @@ def read_fleet(alg, parameters, context, altitude_m: float, layer_step_m: float 
         return flight_model(alg, parameters, context, vehicle_type or default_type, speed_ms,
                             altitude_m), reserve
 
+    batteries = alg.parameterAsInt(parameters, "BATTERIES", context)
     table = alg.parameterAsSource(parameters, "FLEET", context) if parameters.get("FLEET") else None
     if table is not None:
-        uavs = read_fleet_table(table, flight)
+        uavs = read_fleet_table(table, flight, batteries)
     else:
         speed = alg.parameterAsDouble(parameters, "SPEED", context)
         uavs = Fleet.uniform(alg.parameterAsInt(parameters, "MAX_UAVS", context), speed,
                              seconds(alg.parameterAsDouble(parameters, "MAX_FLIGHT_TIME", context)),
-                             operators, setup_s, *flight(None, speed)).uavs
+                             operators, setup_s, *flight(None, speed), batteries=batteries).uavs
     if transit_layers:
         layered = tuple(replace(uav, flight=replace(uav.flight, altitude_m=altitude_m,
                                                     transit_altitude_m=altitude_m + (k + 1) * layer_step_m))
@@ -153,4 +204,7 @@ def read_fleet(alg, parameters, context, altitude_m: float, layer_step_m: float 
     else:
         layered = tuple(replace(uav, flight=replace(uav.flight, altitude_m=altitude_m + k * layer_step_m))
                         for k, uav in enumerate(uavs))
-    return Fleet(layered, operators, setup_s, launch_interval_s)
+    chargers = alg.parameterAsInt(parameters, "CHARGERS", context)
+    return Fleet(layered, operators, setup_s, launch_interval_s,
+                 seconds(alg.parameterAsDouble(parameters, "SWAP_TIME", context)), chargers,
+                 seconds(alg.parameterAsDouble(parameters, "CHARGE_TIME", context)) if chargers else 0.0)

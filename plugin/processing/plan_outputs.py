@@ -56,7 +56,7 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
         feature.setGeometry(to_qgis_line_zm(frame, [(x, y, z + lift) for x, y, z in route.flown.points],
                                             [minutes(t) for t in route.flown.times]))
         flight = route.uav.flight
-        feature.setAttributes([route.launch_order, route.uav.name, minutes(route.setup_delay_s),
+        feature.setAttributes([route.launch_order, route.sortie, route.uav.name, minutes(route.setup_delay_s),
                                minutes(route.launch_s), minutes(route.flight_time_s),
                                minutes(route.land_s), route.length_m, len(route.rows),
                                100 * route.battery_fraction, area_rows.photo_spacing,
@@ -66,11 +66,11 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
         for seq, wp in enumerate(route.flown.marks, start=1):
             point = QgsFeature(waypoint_fields)
             point.setGeometry(to_qgis_point(frame, wp.xy, wp.alt_m + lift))
-            point.setAttributes([route.launch_order, seq, wp.kind, wp.row_id, wp.alt_m,
+            point.setAttributes([route.launch_order, route.sortie, seq, wp.kind, wp.row_id, wp.alt_m,
                                  minutes(wp.eta_s)])
             add_feature(waypoints, point)
         for order, visit in enumerate(route.rows, start=1):
-            visits[visit.row_id] = (route.launch_order, order,
+            visits[visit.row_id] = (route.launch_order, route.sortie, order,
                                     "reversed" if visit.reversed else "forward")
     for row in area_rows.decomposition.rows:
         feature = QgsFeature(row_fields)
@@ -81,20 +81,19 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
 
 
 def write_schedule(alg, parameters, context, plan) -> dict:
-    """The crew's table, one row per launched UAV."""
+    """The crew's table (issue 17): one row per task — setup, swap, charge, take-off, landing — in time
+    order, with who does it (an operator, or a charger) for which UAV, sortie and battery."""
     fields = make_fields(SCHEDULE_FIELDS)
     sink, dest_id = alg.parameterAsSink(parameters, "OUTPUT_SCHEDULE", context, fields, WKB_NO_GEOMETRY)
     if sink is None:
         return {}
-    for route in plan.routes:
+    names = {route.launch_order: route.uav.name for route in plan.routes}
+    for task in plan.tasks:
         feature = QgsFeature(fields)
-        feature.setAttributes([route.launch_order, route.uav.name, route.operator,
-                               minutes(route.setup_start_s), minutes(route.launch_s),
-                               minutes(route.land_s), minutes(route.flight_time_s),
-                               100 * route.battery_fraction, len(route.rows)])
+        feature.setAttributes([minutes(task.start_s), minutes(task.end_s), task.kind, task.operator, task.uav,
+                               names[task.uav], task.sortie, task.battery, task.charger])
         add_feature(sink, feature)
     return {"OUTPUT_SCHEDULE": dest_id}
-
 
 
 def write_conflicts(alg, parameters, context, area_rows, plan) -> dict:
@@ -110,7 +109,7 @@ def write_conflicts(alg, parameters, context, area_rows, plan) -> dict:
         feature.setGeometry(to_qgis_point(area_rows.frame, conflict.xy))
         feature.setAttributes([conflict.uav_a, conflict.uav_b, minutes(conflict.start_s),
                                minutes(conflict.end_s), minutes(conflict.closest_s), conflict.distance_m,
-                               conflict.alt_a_m, conflict.alt_b_m])
+                               conflict.alt_a_m, conflict.alt_b_m, conflict.sortie_a, conflict.sortie_b])
         add_feature(sink, feature)
     return {"OUTPUT_CONFLICTS": dest_id}
 
@@ -232,10 +231,13 @@ def report_plan(feedback, plan) -> None:
         feedback.pushInfo(tr("Proven lower bound {bound:.2f} min: the plan is at most {gap:.2f} % above "
                              "the best possible mission time.").format(
             bound=minutes(plan.lower_bound_s), gap=100.0 * plan.gap))
+    if plan.sorties > plan.uavs_used:
+        feedback.pushInfo(tr("{sorties} sorties in all, {swaps} battery swaps between them.").format(
+            sorties=plan.sorties, swaps=plan.sorties - plan.uavs_used))
     for route in plan.routes:
-        feedback.pushInfo(tr("UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight "
+        feedback.pushInfo(tr("UAV {k} ({name}), sortie {s}: {rows} rows, take-off {launch:.1f} min, flight "
                              "{flight:.1f} min, lands {land:.1f} min, battery {battery:.0f} %.").format(
-            k=route.launch_order, name=route.uav.name, rows=len(route.rows),
+            k=route.launch_order, name=route.uav.name, s=route.sortie, rows=len(route.rows),
             launch=minutes(route.launch_s), flight=minutes(route.flight_time_s),
             land=minutes(route.land_s), battery=100 * route.battery_fraction))
 

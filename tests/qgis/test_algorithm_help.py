@@ -104,8 +104,8 @@ UNITS = {"TERRAIN_SPACING": "metres", "MIN_CLEARANCE": "metres",
          "ACCELERATION": "metres per second squared", "BATTERY_RESERVE": "percent",
          "LANDING_HEADING": "degrees", "SEPARATION": "metres", "ALTITUDE_STEP": "metres",
          "LAUNCH_INTERVAL": "seconds", "LANDING_INTERVAL": "seconds", "POSITION_STEP": "seconds",
-         "TARGET_GSD": "centimetres per pixel"}
-COUNTS = {"MAX_ROWS", "MAX_UAVS", "OPERATORS"}
+         "TARGET_GSD": "centimetres per pixel", "SWAP_TIME": "Minutes", "CHARGE_TIME": "Minutes"}
+COUNTS = {"MAX_ROWS", "MAX_UAVS", "OPERATORS", "BATTERIES", "CHARGERS"}
 
 
 def test_every_number_says_its_unit_and_what_is_typical(provider):

@@ -76,11 +76,12 @@ def _layers(vehicle: str | None = "fixed_wing", climb=True, leads=True, approach
     a 2D line.
     """
     marks = marks if marks is not None else _marks(climb, leads, approach)
-    spec = [f for f in ROUTE_FIELDS if not old or f[0] not in (*FLIGHT_MODEL_ROUTE_FIELDS, "trigger_m")]
+    newer = (*FLIGHT_MODEL_ROUTE_FIELDS, "trigger_m", "sortie")
+    spec = [f for f in ROUTE_FIELDS if not old or f[0] not in newer]
     routes = QgsVectorLayer(f"{'LineString' if old else 'LineStringZ'}?crs={CRS}", "flown", "memory")
     routes.dataProvider().addAttributes(list(make_fields(spec)))
     routes.updateFields()
-    values = {"uav": 1, "name": "UAV 1", "setup_min": 2.0, "launch_min": 2.0, "flight_min": 12.0,
+    values = {"uav": 1, "sortie": 1, "name": "UAV 1", "setup_min": 2.0, "launch_min": 2.0, "flight_min": 12.0,
               "land_min": 14.0, "length_m": 12_240.0, "rows": 2, "battery_pct": 60.0, "trigger_m": trigger,
               "vehicle": vehicle, "speed_ms": speed, "turn_radius_m": 40.0, "reserve_pct": 20.0}
     feature = QgsFeature(routes.fields())
@@ -97,8 +98,8 @@ def _layers(vehicle: str | None = "fixed_wing", climb=True, leads=True, approach
     points = []
     for seq, (kind, row, x, y, alt) in enumerate(marks, start=1):
         point = QgsFeature(waypoints.fields())
-        for name, value in (("uav", 1), ("seq", seq), ("kind", kind), ("row_id", row), ("alt_m", alt),
-                            ("eta_min", 2.0 + seq / 3)):
+        for name, value in (("uav", 1), ("sortie", 1), ("seq", seq), ("kind", kind), ("row_id", row),
+                            ("alt_m", alt), ("eta_min", 2.0 + seq / 3)):
             point[name] = value
         point.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(x, y)))
         points.append(point)

@@ -95,17 +95,24 @@ def test_sample_plan_numbers_match_the_geometry(paper_sample_plan):
 
 
 def test_schedule_follows_the_operators(sample_plan):
+    """One sortie per UAV: the crew's table has each UAV's setup by operator (k − 1) mod O + 1 from
+    t_s·(ceil(k/O) − 1), then its take-off at t_s·ceil(k/O) and its landing when its route lands (eq. 7)."""
     params, result = sample_plan
     (schedule,) = layers(result, "OUTPUT_SCHEDULE")
     (routes,) = layers(result, "OUTPUT_ROUTES")
     landings = {f["uav"]: f["land_min"] for f in routes.getFeatures()}
-    for row in schedule.getFeatures():
-        k = row["uav"]
-        assert row["operator"] == (k - 1) % params["OPERATORS"] + 1
+    tasks = {(row["task"], row["uav"]): row for row in schedule.getFeatures()}
+    assert sorted(kind for kind, _ in tasks) == sorted(["setup", "takeoff", "landing"] * len(landings))
+    for k, land in landings.items():
         batch = math.ceil(k / params["OPERATORS"])
-        assert row["setup_start_min"] == pytest.approx(params["SETUP_TIME"] * (batch - 1))
-        assert row["takeoff_min"] == pytest.approx(params["SETUP_TIME"] * batch)
-        assert row["land_min"] == pytest.approx(landings[k])
+        setup, takeoff, landing = tasks[("setup", k)], tasks[("takeoff", k)], tasks[("landing", k)]
+        assert setup["operator"] == (k - 1) % params["OPERATORS"] + 1
+        assert setup["start_min"] == pytest.approx(params["SETUP_TIME"] * (batch - 1))
+        assert setup["end_min"] == pytest.approx(params["SETUP_TIME"] * batch)
+        assert takeoff["start_min"] == pytest.approx(params["SETUP_TIME"] * batch)
+        assert landing["start_min"] == pytest.approx(land)
+        assert takeoff["operator"] is None or str(takeoff["operator"]) == "NULL"
+        assert {setup["sortie"], takeoff["sortie"], landing["sortie"]} == {1}
 
 
 def test_geopackage_outputs_carry_their_uav_style(sample_plan):

@@ -50,7 +50,7 @@ def mission_from_plan(plan: MissionPlan, to_wgs84: Callable[[Point], LonLat], al
                                   waypoints, route.launch_s / MINUTE, route.land_s / MINUTE,
                                   route.flight_time_s / MINUTE, 100.0 * route.battery_fraction,
                                   route.length_m, vehicle_type=route.uav.flight.vehicle_type,
-                                  speed_ms=route.uav.speed_ms, path=path))
+                                  speed_ms=route.uav.speed_ms, path=path, sortie=route.sortie))
     speeds = {route.uav.speed_ms for route in plan.routes}
     return ExportMission(title=title, base=to_wgs84(plan.base), routes=tuple(routes),
                          area_rings=area_rings(area, to_wgs84) if area is not None else (),

@@ -174,9 +174,14 @@ def _flight_geometry(placemark: ET.Element, tag: str, points: Iterable[Coordinat
 
 
 def _add_route_folder(document: ET.Element, route: ExportRoute, extrude: bool,
-                      home_amsl_m: float | None = None) -> None:
+                      home_amsl_m: float | None = None, sortie: bool = False) -> None:
+    """The route's line and waypoints in a folder: the UAV's own, or (``sortie``) one inside it per sortie."""
     folder = _sub(document, "Folder")
-    _sub(folder, "name", tr("UAV {k} — {name}").format(k=route.uav, name=route.name))
+    if sortie:
+        _sub(folder, "name", tr("Sortie {s}: {start:.1f}–{end:.1f} min").format(
+            s=route.sortie, start=route.launch_min, end=route.land_min))
+    else:
+        _sub(folder, "name", tr("UAV {k} — {name}").format(k=route.uav, name=route.name))
     style = _style_id(route)
     line = _placemark(folder, tr("Route of {name}").format(name=route.name), style, _route_description(route))
     flown = route.path or tuple((w.lon, w.lat, w.alt_m) for w in route.waypoints)
@@ -220,8 +225,15 @@ def build_kml(mission: ExportMission, extrude: bool = False) -> ET.Element:
     if mission.area_rings:
         _add_area(document, mission.area_rings)
     _add_base(document, mission.base)
-    for route in mission.routes:
-        _add_route_folder(document, route, extrude, mission.home_amsl_m)
+    if not mission.has_sorties:
+        for route in mission.routes:
+            _add_route_folder(document, route, extrude, mission.home_amsl_m)
+    for uav in mission.uavs if mission.has_sorties else ():
+        sorties = sorted((route for route in mission.routes if route.uav == uav), key=lambda r: r.sortie)
+        folder = _sub(document, "Folder")
+        _sub(folder, "name", tr("UAV {k} — {name}").format(k=uav, name=sorties[0].name))
+        for route in sorties:
+            _add_route_folder(folder, route, extrude, mission.home_amsl_m, sortie=True)
     ET.indent(root)
     return root
 

@@ -149,6 +149,8 @@ class ExportRoute:
     """The planned speed of this UAV, m/s; ``None`` when unknown (a layer written before the flight model)."""
     path: tuple[LonLatAlt, ...] = ()
     """The line flown, turns and all: (lon, lat, metres above the launch point); empty when unknown."""
+    sortie: int = 1
+    """Which of its UAV's sorties this route is (issue 17): one mission file per sortie."""
 
     def __post_init__(self):
         if self.uav < 1:
@@ -222,6 +224,16 @@ class ExportMission:
             raise PlanningError(tr("The cruise speed must be more than 0 m/s, got {value}.").format(
                 value=self.cruise_speed_ms), "SPEED")
 
+    @property
+    def has_sorties(self) -> bool:
+        """Some UAV flies more than one sortie (issue 17): files and folders are named per sortie."""
+        return any(route.sortie > 1 for route in self.routes)
+
+    @property
+    def uavs(self) -> list[int]:
+        """The UAV numbers, in order."""
+        return sorted({route.uav for route in self.routes})
+
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_-]+")
 
@@ -233,8 +245,9 @@ def _safe_name(text: str) -> str:
     return _UNSAFE.sub("_", plain).strip("_-")
 
 
-def mission_file_name(title: str, route: ExportRoute, ext: str) -> str:
-    """``"<safe title>_uav<k>.<ext>"``: ("Fazenda São João", UAV 2, "plan") → ``Fazenda_Sao_Joao_uav2.plan``.
+def mission_file_name(title: str, route: ExportRoute, ext: str, sorties: bool = False) -> str:
+    """``"<safe title>_uav<k>.<ext>"``: ("Fazenda São João", UAV 2, "plan") → ``Fazenda_Sao_Joao_uav2.plan``;
+    with ``sorties`` (a plan where some UAV flies several) ``Fazenda_Sao_Joao_uav2_s3.plan`` for its third.
 
     The title keeps letters, digits, ``-`` and ``_``; an empty result falls back to "mission".
     """
@@ -242,7 +255,8 @@ def mission_file_name(title: str, route: ExportRoute, ext: str) -> str:
     if not extension or _safe_name(extension) != extension:
         raise ValueError(f"not a file extension: {ext!r}")
     stem = _safe_name(title) or _safe_name(tr("mission"))
-    return f"{stem}_uav{route.uav}.{extension}"
+    sortie = f"_s{route.sortie}" if sorties else ""
+    return f"{stem}_uav{route.uav}{sortie}.{extension}"
 
 
 def _cannot_write(target: Path, error: OSError) -> PlanningError:

@@ -30,7 +30,8 @@ class ExportMissionAlgorithm(UavAlgorithm):
                       "and QGroundControl), for ArduPilot or PX4: take-off, the planned speed, a waypoint at "
                       "each lead-in, row end and lead-out, the camera triggering by distance along each row "
                       "only, and a landing at the base (fixed-wing: along the planned approach). Files are "
-                      "named <layer>_uav<k>.plan / .waypoints.")
+                      "named <layer>_uav<k>.plan / .waypoints, or <layer>_uav<k>_s<n>.plan per sortie n when "
+                      "UAVs fly several (one file per sortie, each from take-off to landing).")
     method = tr_noop("Each UAV's mission is, in order: MAV_CMD_NAV_TAKEOFF (22) from the base to the flight "
                      "altitude (ArduPilot fixed-wing: then a waypoint at the end of the planned climb; PX4 "
                      "fixed-wing: the take-off item is at the end of the climb, which sets its course); "
@@ -92,7 +93,7 @@ class ExportMissionAlgorithm(UavAlgorithm):
                                         "upload. Plan with a lower DESCENT_RATE or raise FW_LND_ANG.").format(
                     k=route.uav, slope=slope, limit=PX4_LANDING_SLOPE_DEG))
             for ext in FORMATS[enum_name(self, parameters, "FORMAT")]:
-                path = os.path.join(folder, mission_file_name(mission.title, route, ext))
+                path = os.path.join(folder, mission_file_name(mission.title, route, ext, mission.has_sorties))
                 WRITERS[ext](mission, route, path, autopilot)
                 count += 1
                 feedback.pushInfo(path)
