@@ -78,6 +78,11 @@ bench: bench-setup
 bench-quick: bench-setup
 	$(PY) bench/run.py --quick --time-limit 8
 
+# Issue 17: several sorties per UAV against one UAV resuming its mission and equal strips (no OR-Tools needed).
+.PHONY: bench-sorties
+bench-sorties: setup
+	$(PY) bench/sorties.py
+
 clean:
 	rm -rf .build dist demo-output .pytest_cache .qgis-settings .hypothesis i18n/*.qm
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
