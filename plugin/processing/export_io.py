@@ -24,6 +24,7 @@ from ..core.export import ExportMission, ExportRoute, ExportWaypoint
 from ..core.export.palette import uav_color
 from ..core.flight.vehicle import FIXED_WING, VEHICLE_TYPES
 from ..core.i18n import tr
+from ..core.mission.plan import BASE
 from .compat import GEOMETRY_LINE, GEOMETRY_POINT, GEOMETRY_POLYGON
 from .fields import FLIGHT_MODEL_ROUTE_FIELDS, ROUTE_FIELDS, WAYPOINT_FIELDS
 
@@ -31,6 +32,8 @@ INTEGER_TEXT = re.compile(r"^\s*[+-]?\d{1,18}\s*$")
 """Text a field of integers may hold instead of a number ("2"): converted; anything else is refused."""
 OPTIONAL_ROUTE_FIELDS = ("trigger_m", "sortie", *FLIGHT_MODEL_ROUTE_FIELDS)
 """Route fields a layer may lack: written by older versions (the photo spacing, the flight model)."""
+HOME_AT_ZERO_M = 1e-6
+"""A base waypoint whose Z is its height above the base within this: the layers carry no sea-level heights."""
 GEOMETRY_KINDS = {"ROUTES": GEOMETRY_LINE, "WAYPOINTS": GEOMETRY_POINT, "AREA": GEOMETRY_POLYGON}
 
 
@@ -194,9 +197,25 @@ def _positive_speed(feature, has_speed: bool) -> float | None:
     return speed
 
 
-def _flown_path(feature, transform) -> tuple:
+def _home_elevation(source) -> float | None:
+    """The base's ground above sea level when the waypoints' Z is above sea level (a plan with a DEM, issue
+    18): a base waypoint's Z less its ``alt_m`` (0, on the ground); None when the Z is the height above the
+    base (no DEM) or there is no Z."""
+    for feature in source.getFeatures():
+        if _is_null(feature["kind"]) or str(feature["kind"]) != BASE:
+            continue
+        geometry = feature.geometry()
+        if geometry.isNull() or not QgsWkbTypes.hasZ(geometry.wkbType()):
+            return None
+        elevation = geometry.vertexAt(0).z() - _number(feature, "alt_m", "WAYPOINTS")
+        return elevation if math.isfinite(elevation) and abs(elevation) > HOME_AT_ZERO_M else None
+    return None
+
+
+def _flown_path(feature, transform, home_m: float = 0.0) -> tuple:
     """The route line as (lon, lat, height above the base) when it carries heights (LineStringZ, as
-    ``planmission`` writes it), else () and the writers draw straight lines between the waypoints."""
+    ``planmission`` writes it: above sea level with a DEM, hence less ``home_m``), else () and the writers
+    draw straight lines between the waypoints."""
     geometry = QgsGeometry(feature.geometry())
     if geometry.isNull() or geometry.isEmpty() or not QgsWkbTypes.hasZ(geometry.wkbType()):
         return ()
@@ -206,11 +225,11 @@ def _flown_path(feature, transform) -> tuple:
         if not all(math.isfinite(value) for value in (vertex.x(), vertex.y(), vertex.z())):
             raise PlanningError(tr("ROUTES feature {fid}: the route line has a point without a valid "
                                    "position or height.").format(fid=feature.id()), "ROUTES")
-        points.append((vertex.x(), vertex.y(), vertex.z()))
+        points.append((vertex.x(), vertex.y(), vertex.z() - home_m))
     return tuple(points)
 
 
-def _route_record(feature, points, names, transform) -> ExportRoute:
+def _route_record(feature, points, names, transform, home_m: float) -> ExportRoute:
     uav = _integer(feature, "uav", "ROUTES")
     sortie = _sortie(feature, "sortie" in names, "ROUTES")
     if (uav, sortie) not in points:
@@ -222,7 +241,7 @@ def _route_record(feature, points, names, transform) -> ExportRoute:
                        _number(feature, "length_m", "ROUTES"),
                        vehicle_type=_vehicle(feature, "vehicle" in names),
                        speed_ms=_positive_speed(feature, "speed_ms" in names),
-                       path=_flown_path(feature, transform), sortie=sortie)
+                       path=_flown_path(feature, transform, home_m), sortie=sortie)
 
 
 def mission_from_layers(routes, waypoints, context, title: str, area=None) -> ExportMission:
@@ -236,8 +255,9 @@ def mission_from_layers(routes, waypoints, context, title: str, area=None) -> Ex
     names = set(routes.fields().names())
     has_trigger = "trigger_m" in names
     transform = _to_wgs84(routes, context)
+    home = _home_elevation(waypoints)
     for feature in routes.getFeatures():
-        record = _route_record(feature, points, names, transform)
+        record = _route_record(feature, points, names, transform, home or 0.0)
         records.append(record)
         trigger = _optional_number(feature, "trigger_m", "ROUTES") if has_trigger else None
         if trigger is not None:
@@ -250,4 +270,4 @@ def mission_from_layers(routes, waypoints, context, title: str, area=None) -> Ex
     first = records[0].waypoints[0]
     return ExportMission(title=title, base=(first.lon, first.lat), routes=tuple(records), area_rings=rings,
                          trigger_distance_m=triggers.pop() if len(triggers) == 1 else None,
-                         cruise_speed_ms=speeds.pop() if len(speeds) == 1 else None)
+                         cruise_speed_ms=speeds.pop() if len(speeds) == 1 else None, home_amsl_m=home)

@@ -9,6 +9,7 @@ import processing
 import pytest
 from osgeo import gdal, osr
 from plan_check import KML, PAPER_CAMERA, memory_polygon
+from pymavlink import mavwp
 from pyproj import Transformer
 from qgis.core import QgsProcessingException, QgsVectorLayer
 
@@ -332,3 +333,36 @@ def test_coverage_rows_in_flat_mode_without_a_base_names_base(hill_dem):
     follow = processing.run("uavcoverage:coveragerows", {"INPUT": area(), **PAPER_CAMERA, "DEM": dem,
                                                          "TERRAIN_MODE": 2, "OUTPUT": "memory:"})
     assert follow["ROW_COUNT"] > 0  # the other modes need no base
+
+
+def test_exports_from_the_layers_of_a_dem_plan_keep_heights_above_sea_level(hill_follow, tmp_path):
+    """exportkml and exportmission on the routes and waypoints of a DEM plan: the KML absolute and the
+    .waypoints in the AMSL frame (0), each camera-on point ALTITUDE ± 1 m above the hill recomputed here."""
+    _, result, _, _ = hill_follow
+    layers = {"ROUTES": result["OUTPUT_ROUTES"], "WAYPOINTS": result["OUTPUT_WAYPOINTS"]}
+    kml = processing.run("uavcoverage:exportkml", {**layers, "OUTPUT": str(tmp_path / "layers.kml")})
+    root = ET.parse(kml["OUTPUT"]).getroot()  # nosec B314
+    to_utm = Transformer.from_crs("EPSG:4326", CRS, always_xy=True)
+    lines = [p.find(f"{KML}LineString") for p in root.iter(f"{KML}Placemark")
+             if p.find(f"{KML}LineString") is not None]
+    assert lines and {line.find(f"{KML}altitudeMode").text for line in lines} == {"absolute"}
+    for line in lines:
+        for text in line.find(f"{KML}coordinates").text.split():
+            lon, lat, alt = map(float, text.split(","))
+            x, y = to_utm.transform(lon, lat)
+            assert alt >= float(hill(x, y)) - 1e-6, "the drawn line never goes under the ground"
+    folder = tmp_path / "missions"
+    processing.run("uavcoverage:exportmission", {**layers, "FORMAT": "waypoints",
+                                                 "OUTPUT_FOLDER": str(folder)})
+    checked = 0
+    for path in sorted(folder.glob("*.waypoints")):
+        loader = mavwp.MAVWPLoader()
+        loader.load(str(path))
+        items = [loader.wp(index) for index in range(1, loader.count())]
+        positioned = [item for item in items if item.command == 16]  # MAV_CMD_NAV_WAYPOINT
+        assert positioned and {item.frame for item in positioned} == {0}  # MAV_FRAME_GLOBAL: AMSL
+        for item in positioned:
+            x, y = to_utm.transform(item.y, item.x)
+            if item.z - float(hill(x, y)) == pytest.approx(ALTITUDE, abs=1.0):
+                checked += 1
+    assert checked > 50
