@@ -37,13 +37,20 @@ class _OutOfTime(Exception):
     pass
 
 
+def exact_applies(costs: SortieCosts) -> bool:
+    """The jobs the exact search proves (module docstring): few rows, one kind of UAV, no charger, no
+    launch interval."""
+    fleet, times = costs.fleet, costs.instance.times
+    same_times = all(np.array_equal(times[0], times[k]) for k in range(fleet.size))
+    return costs.rows <= MAX_EXACT_ROWS and not fleet.chargers and fleet.launch_interval_s == 0 and same_times
+
+
 def exact_plan(costs: SortieCosts, incumbent: SortiePlan, deadline: float,
                should_stop: Callable[[], bool]) -> SortiePlan | None:
     """The optimal plan (``incumbent`` itself when nothing beats it), or None when the jobs are not
     small enough (module docstring) or the search does not end by ``deadline``."""
-    fleet, instance = costs.fleet, costs.instance
-    same_times = all(np.array_equal(instance.times[0], instance.times[k]) for k in range(fleet.size))
-    if costs.rows > MAX_EXACT_ROWS or fleet.chargers or fleet.launch_interval_s > 0 or not same_times:
+    instance = costs.instance
+    if not exact_applies(costs):
         return None
     try:
         table = tour_table(instance.times[0], costs.rows, instance.avoid_diagonals, costs.cap(0),

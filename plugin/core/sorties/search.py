@@ -153,6 +153,24 @@ class SortieCosts:
             last[slot] = max(last.get(slot, 0.0), land)
         return max(last.values()), sum(last.values())
 
+    def add_sortie(self, plan: SortiePlan, slot: int, passes: list[Pass]) -> None:
+        """Append ``passes`` as ``slot``'s new last sortie, its task placed in the list where the crew would
+        take it up: a first setup after the other setups, a swap before the first task that starts after
+        the UAV lands (a task late in the serial list never fills an earlier gap)."""
+        sorties = plan.sorties.setdefault(slot, [])
+        sorties.append(passes)
+        key = (slot, len(sorties))
+        if len(sorties) == 1:
+            setups = [i for i, (_, sortie) in enumerate(plan.order) if sortie == 1]
+            plan.order.insert(setups[-1] + 1 if setups else 0, key)
+            return
+        line = timeline(self.fleet, self.flights(_without(plan, slot)), _order_without(plan.order, key))
+        ready = line.landings[(slot, key[1] - 1)]
+        starts = {(task.uav, task.sortie): task.start_s for task in line.tasks if task.operator is not None}
+        after = plan.order.index((slot, key[1] - 1)) + 1
+        later = (i for i in range(after, len(plan.order)) if starts[plan.order[i]] > ready)
+        plan.order.insert(next(later, len(plan.order)), key)
+
     def feasible(self, plan: SortiePlan) -> bool:
         for slot, sorties in plan.sorties.items():
             limit = self.fleet.max_sorties(slot)
@@ -296,9 +314,7 @@ class LocalSearch:
             new.order.remove((slot, len(plan.sorties[slot])))
             if not new.sorties[slot]:
                 del new.sorties[slot]
-            passes = self.costs.ordered(other, last)
-            new.sorties.setdefault(other, []).append(passes)
-            new.order.append((other, len(new.sorties[other])))
+            self.costs.add_sortie(new, other, self.costs.ordered(other, last))
             yield new
 
     def relocations(self, plan: SortiePlan, slot: int):
@@ -318,19 +334,16 @@ class LocalSearch:
                             continue
                         yield self._moved(plan, (slot, index, rest), (other, target, grown))
 
-    @staticmethod
-    def _moved(plan: SortiePlan, source: tuple[int, int, list[Pass]],
+    def _moved(self, plan: SortiePlan, source: tuple[int, int, list[Pass]],
                target: tuple[int, int, list[Pass]]) -> SortiePlan:
         """``plan`` with sortie ``index`` of ``slot`` become ``rest`` (gone when empty) and sortie ``target``
         of ``other`` become ``grown`` (a new last sortie when it is one past the last)."""
         (slot, index, rest), (other, number, grown) = source, target
         new = plan.copy()
-        sorties = new.sorties.setdefault(other, [])
-        if number == len(sorties):
-            sorties.append(grown)
-            new.order.append((other, len(sorties)))
+        if number == len(new.sorties.get(other, [])):
+            self.costs.add_sortie(new, other, grown)
         else:
-            sorties[number] = grown
+            new.sorties[other][number] = grown
         if rest:
             new.sorties[slot][index] = rest
         else:
@@ -353,6 +366,19 @@ class LocalSearch:
 def _better(new: tuple[float, float], old: tuple[float, float]) -> bool:
     """V lower, or V the same and the landings sooner in total."""
     return new[0] < old[0] - SAME or (new[0] <= old[0] + SAME and new[1] < old[1] - SAME)
+
+
+def _without(plan: SortiePlan, slot: int) -> SortiePlan:
+    """``plan`` without ``slot``'s last sortie."""
+    trimmed = plan.copy()
+    trimmed.sorties[slot].pop()
+    if not trimmed.sorties[slot]:
+        del trimmed.sorties[slot]
+    return trimmed
+
+
+def _order_without(order: list[FlightKey], key: FlightKey) -> list[FlightKey]:
+    return [flight for flight in order if flight != key]
 
 
 def _renumbered(order: list[FlightKey], slot: int, count: int) -> list[FlightKey]:

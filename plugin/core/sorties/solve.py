@@ -4,13 +4,14 @@
 2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, and the
    given seed plans (the single-sortie plan of :mod:`..routing.pipeline`, when one exists); the best few
    go on.
-3. The local search (:class:`.search.LocalSearch`) on each in turn, until the limit's share or a plan meets
-   the bound within the gap.
+3. The local search (:class:`.search.LocalSearch`) on each in turn, then ruin and recreate kicks
+   (:mod:`.perturb`) from the best, until the limit's share or a plan meets the bound within the gap.
 4. For small jobs (:data:`.exact.MAX_EXACT_ROWS` rows, one kind of UAV) the exact search of :mod:`.exact`
    with the time left: when it ends, the plan is proven optimal.
 """
 from __future__ import annotations
 
+import random
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -20,7 +21,8 @@ from ..mission.fleet import Fleet
 from ..routing.budget import TOLERANCE
 from ..routing.instance import OPTIMAL, TIME_LIMIT, RoutingInstance
 from .bound import sorties_lower_bound
-from .exact import exact_plan
+from .exact import exact_applies, exact_plan
+from .perturb import RuinRecreate
 from .schedule import FlightKey
 from .search import (
     FILLS,
@@ -32,7 +34,7 @@ from .search import (
     construct_by_deadline,
 )
 
-SEARCH_SHARE = 0.7
+SEARCH_SHARE = 0.25
 """Share of the time limit for the local search when the exact search may follow."""
 STARTS = 3
 """Constructions taken on to the local search."""
@@ -52,9 +54,10 @@ class SortieResult:
 def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int], time_limit_s: float,
                   mip_gap: float, should_stop: Callable[[], bool],
                   on_progress: Callable[[float, float], None] | None = None,
-                  seeds: Sequence[SortiePlan] = ()) -> SortieResult | None:
+                  seeds: Sequence[SortiePlan] = (), seed: int = 0) -> SortieResult | None:
     """The best plan of sorties found within ``time_limit_s`` (module docstring), or None when there is
-    none (the bound is infinite, or no construction fits the batteries)."""
+    none (the bound is infinite, or no construction fits the batteries). ``seed`` seeds the kicks: the same
+    input and seed give the same plan whenever the clock cuts no stage short."""
     deadline = time.monotonic() + time_limit_s
     bound = sorties_lower_bound(instance, fleet)
     if bound == float("inf"):
@@ -66,10 +69,10 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     hear = on_progress or (lambda mission, lower: None)
     hear(costs.key(starts[0])[0], bound)
     target = bound * (1 + max(mip_gap, TOLERANCE))
-    exact_possible = fleet.one_kind
+    exact_possible = exact_applies(costs)
     share = SEARCH_SHARE if exact_possible else 1.0
     best = _searched(costs, starts, time.monotonic() + (deadline - time.monotonic()) * share, target,
-                     should_stop, lambda mission: hear(mission, bound))
+                     should_stop, lambda mission: hear(mission, bound), seed)
     mission = costs.key(best)[0]
     status = OPTIMAL if mission <= target else TIME_LIMIT
     if status != OPTIMAL and exact_possible:
@@ -101,16 +104,31 @@ def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan
 
 
 def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: float,
-              should_stop: Callable[[], bool], on_better: Callable[[float], None]) -> SortiePlan:
-    """The best plan the local search makes of the first :data:`STARTS` starts by ``end``."""
+              should_stop: Callable[[], bool], on_better: Callable[[float], None], seed: int) -> SortiePlan:
+    """The best plan found by ``end``: the local search on the first :data:`STARTS` starts, then, from the
+    best, ruin and recreate kicks (:mod:`.perturb`) each followed by the local search, a kick kept when its
+    plan is no worse."""
     best = starts[0]
-    for index, start in enumerate(starts[:STARTS]):
-        if costs.key(best)[0] <= target:
+    for start in starts[:STARTS]:
+        if costs.key(best)[0] <= target or time.monotonic() >= end:
             break
-        share = (end - time.monotonic()) / (min(STARTS, len(starts)) - index)
-        improved = LocalSearch(costs, time.monotonic() + share, should_stop, on_better).improve(start)
+        improved = LocalSearch(costs, end, should_stop, on_better).improve(start)
         if should_stop():
             raise SolveCancelled()
         if costs.key(improved) < costs.key(best):
             best = improved
+    current, kicks = best, RuinRecreate(costs, random.Random(seed))
+    search = LocalSearch(costs, end, should_stop)
+    while time.monotonic() < end and costs.key(best)[0] > target:
+        if should_stop():
+            raise SolveCancelled()
+        kicked = kicks.kick(current, search.critical(current))
+        if kicked is None or not costs.feasible(kicked):
+            continue
+        kicked = search.improve(kicked)
+        if costs.key(kicked) <= costs.key(current):
+            current = kicked
+            if costs.key(current) < costs.key(best):
+                best = current
+                on_better(costs.key(best)[0])
     return best
