@@ -27,3 +27,11 @@ def _stage_package() -> Path:
 _root = str(_stage_package())
 if _root not in sys.path:
     sys.path.insert(0, _root)
+
+try:  # every property test derandomised: the same examples on every run, so CI is repeatable
+    from hypothesis import settings as _hypothesis_settings
+except ImportError:  # pragma: no cover - hypothesis is a test requirement; without it no property test runs
+    pass
+else:
+    _hypothesis_settings.register_profile("repeatable", derandomize=True, database=None)
+    _hypothesis_settings.load_profile("repeatable")

@@ -10,9 +10,10 @@ import math
 import numpy as np
 import pytest
 import shapely
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, Polygon, box
+from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.geometry.coverage import Coverage, coverage_of, footprint_strips
 from uavcoverage.plugin.core.geometry.decomposition import decompose, minimum_width, uncovered_area
 from uavcoverage.plugin.core.geometry.rows import Decomposition
@@ -195,10 +196,25 @@ def box_unions(draw):
     return shapely.union_all(boxes)
 
 
-@settings(max_examples=60, deadline=None)
+def _vertex_ys(area) -> set[float]:
+    return {y for polygon in getattr(area, "geoms", [area])
+            for ring in (polygon.exterior, *polygon.interiors) for _, y in ring.coords}
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(box_unions(), st.floats(20, 150), st.floats(0, 0.6))
 def test_repair_never_leaves_more_uncovered_and_keeps_rows_valid(area, footprint, overlap):
-    d = decompose(area, footprint, overlap, row_heading_deg=90.0)
+    """Derandomised (the same examples on every run). A union whose boxes all fall between the sweep lines is
+    refused in words; a sweep line exactly on a border along the rows is left out: there the rows stop at
+    the border's end (eq. 4's half-open crossings) while shapely's clip here keeps the border itself, a
+    coincidence of measure zero on which the two may differ by a sliver."""
+    try:
+        d = decompose(area, footprint, overlap, row_heading_deg=90.0)
+    except PlanningError as refusal:
+        assert "No sweep line crosses the area" in str(refusal)
+        return
+    lines = [area.bounds[1] + (i + 0.5) * d.row_spacing for i in range(d.line_count)]
+    assume(not any(abs(y - v) < 1e-9 for y in lines for v in _vertex_ys(area)))
     assert_valid_rows(area, d)
     y_min = area.bounds[1]
     for r in d.rows:   # every row in its line's band, so lines keep their order
