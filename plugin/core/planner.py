@@ -361,7 +361,8 @@ class _Problem:
         lines = [row.line_index for row in rows]
         result = solve_sorties(instance, fleet, sweep_order(len(rows), lines),
                                max(self.budget.remaining(), MIN_ROUND_S), self.options.mip_gap,
-                               self.progress.is_canceled, self._progress_hook(1.0), seeds)
+                               self.progress.is_canceled, self._progress_hook(1.0), seeds,
+                               self.options.seed)
         if result is None:
             raise InfeasibleMission(tr(
                 "No plan of sorties flies every row within the batteries: raise BATTERIES, MAX_UAVS or "

@@ -226,6 +226,47 @@ def brute_force_optimum(instance: RoutingInstance) -> float:
     return best
 
 
+def set_partitions(items: list[int]):
+    """Every partition of ``items`` into non-empty blocks."""
+    if not items:
+        yield []
+        return
+    first, rest = items[0], items[1:]
+    for partition in set_partitions(rest):
+        yield [[first], *partition]
+        for index in range(len(partition)):
+            yield [*partition[:index], [first, *partition[index]], *partition[index + 1:]]
+
+
+def brute_force_sorties(times: np.ndarray, fleet: Fleet, avoid_diagonals: bool = True) -> float:
+    """The least mission time over every plan of sorties (issue 17) of identical UAVs, by enumeration: every
+    partition of the rows into sorties (each its best tour by :func:`best_tour`), every assignment of the
+    sorties to UAVs in every order, every task list; timed by the crew's serial schedule
+    (:func:`..sorties.schedule.timeline`, whose completeness its docstring proves). inf when none fits."""
+    from uavcoverage.plugin.core.sorties.schedule import timeline
+
+    rows = (times.shape[1] - 1) // 2
+    battery = fleet.uavs[0].usable_flight_s
+    best = inf
+    for partition in set_partitions(list(range(rows))):
+        flights = [best_tour(times[0], block, avoid_diagonals, battery) for block in partition]
+        if inf in flights or len(partition) > fleet.size * fleet.uavs[0].batteries:
+            continue
+        for owners in product(range(min(fleet.size, len(partition))), repeat=len(partition)):
+            used = sorted(set(owners))
+            if used != list(range(len(used))) or \
+                    max(owners.count(k) for k in used) > fleet.uavs[0].batteries:
+                continue
+            for sequence in permutations(range(len(partition))):
+                per_uav: dict[int, list[float]] = {}
+                order = []
+                for block in sequence:
+                    per_uav.setdefault(owners[block], []).append(flights[block])
+                    order.append((owners[block], len(per_uav[owners[block]])))
+                best = min(best, timeline(fleet, per_uav, order, record=False).mission_s)
+    return best
+
+
 # --- the plan check -----------------------------------------------------------------------------------------
 
 def check_as_plan(result: RoutingResult, rows, base, fleet: Fleet, times) -> ValidationReport:

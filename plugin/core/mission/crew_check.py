@@ -7,8 +7,8 @@ routes and tasks and the fleet alone: nothing here comes from the scheduler (:mo
 - No operator does two tasks at once; no charger charges two batteries at once.
 - Batteries (eqs. 33–34): sortie s flies battery ((s − 1) mod B_k) + 1; without chargers no UAV flies more
   sorties than it has batteries; with chargers, a battery flown again in sortie s was charged for t_c on a
-  charger 1 … C, from no sooner than the end of the swap that took it out (before sortie s − B_k + 1) to no
-  later than the start of the swap that puts it in (before sortie s).
+  charger 1 … C, from no sooner than the landing of the sortie that spent it (s − B_k) to no later than the
+  start of the swap that puts it in (before sortie s).
 - Take-offs are at least Δ_L apart (eq. 32).
 """
 from __future__ import annotations
@@ -94,16 +94,16 @@ def _check_batteries(plan: MissionPlan, tasks: dict, routes: dict, fleet: Fleet,
                 continue
             reused = s - uav.batteries
             charge = tasks.get((CHARGE, k, reused))
-            removed = tasks.get((SWAP, k, reused + 1))
+            spent = routes.get((k, reused))
             installed = tasks.get((SWAP, k, s))
-            if charge is None or removed is None or installed is None:
+            if charge is None or spent is None or installed is None:
                 say(tr("UAV {k}, sortie {s} flies a battery that was never charged.").format(k=k, s=s))
                 continue
             if abs(charge.end_s - charge.start_s - fleet.charge_time_s) > TOLERANCE_S * fleet.charge_time_s \
-                    or _late(removed.end_s, charge.start_s) or _late(charge.end_s, installed.start_s) \
+                    or _late(spent.land_s, charge.start_s) or _late(charge.end_s, installed.start_s) \
                     or not 1 <= (charge.charger or 0) <= fleet.chargers:
-                say(tr("UAV {k}, sortie {s}: its battery's charge does not fit between the swaps.").format(
-                    k=k, s=s))
+                say(tr("UAV {k}, sortie {s}: its battery is not charged between its landing and its "
+                       "swap.").format(k=k, s=s))
     for charger in range(1, fleet.chargers + 1):
         clash = _overlapping([t for t in plan.tasks if t.kind == CHARGE and t.charger == charger])
         if clash is not None:

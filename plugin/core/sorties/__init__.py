@@ -26,10 +26,10 @@ chargers the battery of sortie s is flown again in sortie s + B_k (the UAV's bat
 
     ρ_ks = 0 (s ≤ B_k),   ρ_ks = e_k,s−B_k (s > B_k)                                                (eq. 33)
 
-A spent battery, taken out during the swap before sortie s + 1, is put on a charger when that swap ends; a
-charger charges one battery at a time (disjunctive, as the operators), for t_c:
+A spent battery comes out of its UAV when it lands and goes on a charger; a charger charges one battery at
+a time (disjunctive, as the operators), for t_c:
 
-    g_ks ≥ a_k,s+1 + t_w,   e_ks = g_ks + t_c                                                        (eq. 34)
+    g_ks ≥ λ_ks,   e_ks = g_ks + t_c                                                                 (eq. 34)
 
 The mission ends when the last UAV lands; every row is flown once, in one sortie of one UAV (eqs. 9–10 over
 all sorties):

@@ -45,6 +45,9 @@ from ..routing.bounds import flight_lower_bounds, least_flights
 from ..routing.graph import row_trips
 from ..routing.instance import RoutingInstance
 
+ROUNDING_S = 1e-6
+"""Seconds of slack in eq. 39's comparisons: a sum in another order may differ in its last bits."""
+
 
 def sorties_lower_bound(instance: RoutingInstance, fleet: Fleet) -> float:
     """The least mission time any plan of sorties of ``fleet`` over the rows of ``instance`` (its times and
@@ -111,10 +114,10 @@ def _row_level(rows_by: np.ndarray, takeoffs: np.ndarray, rows: int, low: float)
     """The least V ≥ ``low`` with Σ_r R_r(V) ≥ N (eq. 39), by bisection (R_r grows with V)."""
     def enough(v: float) -> bool:
         budgets = v - takeoffs
-        flown = sum(int(np.flatnonzero(rows_by <= budget).max(initial=0)) for budget in budgets)
+        flown = sum(int(np.flatnonzero(rows_by <= budget + ROUNDING_S).max(initial=0)) for budget in budgets)
         return flown >= rows
 
-    high = float(takeoffs.max() + rows_by[np.isfinite(rows_by)].max())
+    high = float(takeoffs.max() + rows_by[np.isfinite(rows_by)].max()) + ROUNDING_S
     if not np.isfinite(high) or not enough(high):
         return float("inf")
     if enough(low):

@@ -97,10 +97,11 @@ class _Search:
         """Eq. 37 over the sorties chosen and the least rest (module docstring), least over m."""
         left = [r for r in range(self.costs.rows) if not covered >> r & 1]
         work = flown + sum(self.share[r] for r in left)
-        sorties = chosen + ceil(len(left) / self.largest)
+        least = chosen + ceil(len(left) / self.largest)
         fleet, best, first = self.fleet, float("inf"), 0.0
-        for m in range(1, min(self.uavs, sorties) + 1):
+        for m in range(1, self.uavs + 1):          # S ≥ m sorties: eq. 37 grows with S, so S = max(least, m)
             first += fleet.setup_time_s * ceil(m / fleet.operators)
+            sorties = max(least, m)
             if sorties > m * self.batteries:
                 continue
             best = min(best, (first + work + (sorties - m) * fleet.swap_time_s) / m)

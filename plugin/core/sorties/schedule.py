@@ -7,7 +7,7 @@ each task in turn goes to an operator, as soon as its UAV has landed (eq. 31), i
 (eq. 33) and an operator is free — the free operator who became free last, so the others stay free for tasks
 that are ready sooner; the UAV takes off when the task is done, and no sooner than Δ_L after the take-off
 before it in the list (eq. 32); a spent battery that will fly again goes to the charger free first when its
-swap ends (eq. 34).
+UAV lands (eq. 34).
 
 Every schedule of eqs. 30–35 with Δ_L = 0 and no charger is matched or beaten by the list of its tasks in
 the order they start: taken in that order, each task starts no later than it did (its UAV lands no later, by
@@ -117,22 +117,23 @@ class Crew:
     def serve(self, slot: int, sortie: int, flight_s: float, recharge: bool,
               not_before: float = 0.0) -> float:
         """Serve the task before ``sortie`` of ``slot`` (flying ``flight_s``); with ``recharge`` the battery
-        it takes out goes on a charger (eq. 34). Returns the landing time; ValueError without a battery."""
+        it flies goes on a charger once it lands (eq. 34). Returns the landing time; ValueError without a
+        battery."""
         placed = self.place(slot, sortie, not_before)
         if placed is None:
             raise ValueError(f"sortie {sortie} of slot {slot} has no charged battery")
         self.operators[placed.operator] = placed.end_s
         self.served[placed.operator] += 1
         batteries = self.fleet.uavs[slot].batteries
-        if sortie > 1 and recharge and self.chargers:
-            charger = min(range(len(self.chargers)), key=lambda index: (self.chargers[index], index))
-            begin = max(placed.end_s, self.chargers[charger])
-            self.charged[(slot, sortie - 1)] = self.chargers[charger] = begin + self.fleet.charge_time_s
-            if self.record:
-                self.tasks.append(Task(CHARGE, slot, sortie - 1, begin, begin + self.fleet.charge_time_s,
-                                       charger=charger + 1, battery=battery_of(sortie - 1, batteries)))
         self.previous_takeoff = self.takeoffs[(slot, sortie)] = placed.takeoff_s
         landing = self.landings[(slot, sortie)] = placed.takeoff_s + flight_s
+        if recharge and self.chargers:
+            charger = min(range(len(self.chargers)), key=lambda index: (self.chargers[index], index))
+            begin = max(landing, self.chargers[charger])
+            self.charged[(slot, sortie)] = self.chargers[charger] = begin + self.fleet.charge_time_s
+            if self.record:
+                self.tasks.append(Task(CHARGE, slot, sortie, begin, begin + self.fleet.charge_time_s,
+                                       charger=charger + 1, battery=battery_of(sortie, batteries)))
         if self.record:
             battery = battery_of(sortie, batteries)
             self.tasks.append(Task(SETUP if sortie == 1 else SWAP, slot, sortie, placed.start_s, placed.end_s,
@@ -159,6 +160,6 @@ def timeline(fleet: Fleet, flights: Mapping[int, Sequence[float]], order: Sequen
     not_before = not_before or {}
     crew = Crew(fleet, record)
     for slot, sortie in order:
-        reused = sortie - 1 + fleet.uavs[slot].batteries <= len(flights[slot])
+        reused = sortie + fleet.uavs[slot].batteries <= len(flights[slot])
         crew.serve(slot, sortie, flights[slot][sortie - 1], reused, not_before.get((slot, sortie), 0.0))
     return crew.result()

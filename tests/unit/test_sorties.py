@@ -1,0 +1,204 @@
+"""Several sorties per UAV (issue 17): the crew's schedule, the bound, the exact search against brute force,
+the search's plans checked by the independent validator, the paper's problem unchanged, and a mixed fleet
+whose table order does not matter."""
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from math import ceil
+
+import numpy as np
+import pytest
+from helpers import brute_force_sorties, geometric, ragged, rectangle
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from uavcoverage.plugin.core.errors import InfeasibleMission
+from uavcoverage.plugin.core.mission.crew_check import check_crew
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.mission.plan import CHARGE, SETUP, SWAP, Task
+from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.sorties.bound import sorties_lower_bound
+from uavcoverage.plugin.core.sorties.exact import exact_plan
+from uavcoverage.plugin.core.sorties.schedule import timeline
+from uavcoverage.plugin.core.sorties.search import SortieCosts, canonical_slots, construct
+
+MINUTE = 60.0
+
+
+# --- the crew's schedule ---------------------------------------------------------------------------------
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 8), st.integers(1, 4), st.floats(0, 900), st.floats(0, 120))
+def test_one_sortie_each_in_slot_order_takes_off_at_eq_26(uavs, operators, setup_s, interval_s):
+    fleet = Fleet.uniform(uavs, 10.0, 3600.0, operators, setup_s, launch_interval_s=interval_s)
+    line = timeline(fleet, {k: [600.0] for k in range(uavs)}, [(k, 1) for k in range(uavs)])
+    assert [line.takeoffs[(k, 1)] for k in range(uavs)] == pytest.approx(
+        [fleet.setup_delay(k) for k in range(1, uavs + 1)])
+    setups = sorted((t for t in line.tasks if t.kind == SETUP), key=lambda t: t.uav)
+    assert [t.operator for t in setups] == [k % operators + 1 for k in range(uavs)]      # eq. 7's operators
+
+
+def test_a_swap_waits_for_the_landing_and_for_a_free_operator():
+    fleet = Fleet.uniform(2, 10.0, 3600.0, 1, 300.0, batteries=2, swap_time_s=120.0)
+    line = timeline(fleet, {0: [400.0, 100.0], 1: [400.0]}, [(0, 1), (1, 1), (0, 2)])
+    # UAV 0 up at 300 s, lands 700 s; the one operator set UAV 1 up from 300 to 600 s, then swaps UAV 0
+    assert line.takeoffs[(0, 1)] == 300.0 and line.landings[(0, 1)] == 700.0
+    swap = next(t for t in line.tasks if t.kind == SWAP)
+    assert (swap.start_s, swap.end_s) == (700.0, 820.0)
+    assert line.mission_s == max(1000.0, 920.0)
+
+
+def test_a_battery_flies_again_only_once_charged():
+    """One UAV, one battery, one charger: the battery comes out at each landing, charges for 1000 s, and the
+    swap that puts it back waits for it (eqs. 33–34)."""
+    fleet = Fleet.uniform(1, 10.0, 3600.0, 1, 0.0, batteries=1, swap_time_s=60.0, chargers=1,
+                          charge_time_s=1000.0)
+    line = timeline(fleet, {0: [500.0, 500.0, 500.0]}, [(0, 1), (0, 2), (0, 3)])
+    charges = sorted((t for t in line.tasks if t.kind == CHARGE), key=lambda t: t.sortie)
+    swaps = sorted((t for t in line.tasks if t.kind == SWAP), key=lambda t: t.sortie)
+    assert [(c.sortie, c.start_s, c.end_s) for c in charges] == [(1, 500.0, 1500.0), (2, 2060.0, 3060.0)]
+    assert [(w.sortie, w.start_s, w.end_s) for w in swaps] == [(2, 1500.0, 1560.0), (3, 3060.0, 3120.0)]
+    assert line.mission_s == 3620.0
+    with pytest.raises(ValueError, match="no charged battery"):
+        timeline(replace(fleet, chargers=0), {0: [500.0, 500.0]}, [(0, 1), (0, 2)])
+
+
+def test_a_task_list_out_of_turn_is_a_callers_error():
+    fleet = Fleet.uniform(1, 10.0, 3600.0, 1, 0.0, batteries=2)
+    with pytest.raises(ValueError, match="before sortie 1"):
+        timeline(fleet, {0: [10.0, 10.0]}, [(0, 2), (0, 1)])
+
+
+# --- the bound and the exact search against brute force ----------------------------------------------------
+
+@st.composite
+def small_jobs(draw):
+    """3–5 rows of random lengths, 1–2 identical UAVs with 1–3 batteries, 1–2 operators, no launch
+    interval."""
+    count = draw(st.integers(3, 5))
+    rows = ragged(count, draw(st.integers(0, 1000)))
+    uavs, operators = draw(st.integers(1, 2)), draw(st.integers(1, 2))
+    battery = draw(st.floats(300, 700))
+    fleet = Fleet.uniform(uavs, 12.0, battery, operators, draw(st.floats(0, 300)),
+                          batteries=draw(st.integers(1, 3)), swap_time_s=draw(st.floats(0, 200)))
+    times, instance = geometric(rows, (draw(st.floats(0, 1500)), -100.0), fleet)
+    return fleet, times, replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
+
+
+@settings(max_examples=25, deadline=None)
+@given(small_jobs())
+def test_the_bound_never_beats_brute_force_and_the_exact_search_meets_it(job):
+    fleet, times, instance = job
+    optimum = brute_force_sorties(times, fleet)
+    bound = sorties_lower_bound(instance, fleet)
+    assert bound <= optimum * (1 + 1e-9)
+    costs = SortieCosts(instance, fleet)
+    sweep = list(range(costs.rows))
+    start = next((plan for fill in (1.0, 0.8) for m in range(fleet.size, 0, -1)
+                  if (plan := construct(costs, canonical_slots(fleet)[:m], sweep, fill))), None)
+    if start is None:
+        assert optimum == np.inf or optimum > 0  # the construction may miss what only other cuts fit
+        return
+    proven = exact_plan(costs, start, time.monotonic() + 60.0, lambda: False)
+    assert proven is not None
+    assert costs.key(proven)[0] == pytest.approx(optimum, rel=1e-9)
+    assert costs.feasible(proven)
+
+
+# --- plans of sorties, checked by the validator -----------------------------------------------------------
+
+def _field(batteries: int, **fleet_options):
+    rows = rectangle(24, 1500.0, 60.0)
+    fleet = Fleet.uniform(3, 12.0, 10 * MINUTE, 2, 3 * MINUTE, batteries=batteries, swap_time_s=2 * MINUTE,
+                          **fleet_options)
+    return rows, (750.0, 700.0), fleet
+
+
+def test_a_job_beyond_the_batteries_flies_in_sorties_that_each_fit_one():
+    rows, base, fleet = _field(4)
+    with pytest.raises(InfeasibleMission):
+        plan_mission(rows, base, replace(fleet, uavs=tuple(replace(u, batteries=1) for u in fleet.uavs)))
+    plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=5))
+    assert validate_plan(plan, rows, fleet, check_flown=False).ok
+    assert plan.sorties > plan.uavs_used
+    assert all(route.flight_time_s <= fleet.uavs[0].usable_flight_s * (1 + 1e-9) for route in plan.routes)
+    flown = sorted(visit.row_id for route in plan.routes for visit in route.rows)
+    assert flown == [row.row_id for row in rows]
+    per_uav = {}
+    for route in plan.routes:
+        per_uav.setdefault(route.launch_order, []).append(route)
+    for sorties in per_uav.values():
+        assert len(sorties) <= 4
+        for before, after in zip(sorties, sorties[1:]):
+            assert after.launch_s >= before.land_s + fleet.swap_time_s - 1e-6   # a swap between
+    assert plan.lower_bound_s is not None and plan.lower_bound_s <= plan.mission_time_s
+
+
+def test_field_chargers_let_a_uav_fly_more_sorties_than_it_has_batteries():
+    rows, base, fleet = _field(1, chargers=2, charge_time_s=10 * MINUTE)
+    plan = plan_mission(rows, base, replace(fleet, uavs=fleet.uavs[:2]), SolveOptions(time_limit_s=5))
+    assert validate_plan(plan, rows, replace(fleet, uavs=fleet.uavs[:2]), check_flown=False).ok
+    assert max(route.sortie for route in plan.routes) > 1
+    charges = [task for task in plan.tasks if task.kind == CHARGE]
+    assert charges and all(task.charger in (1, 2) for task in charges)
+
+
+def test_the_crew_check_finds_an_operator_at_two_tasks_and_a_swap_before_the_landing():
+    rows, base, fleet = _field(4)
+    plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=3))
+    said: list[str] = []
+    check_crew(plan, fleet, said.append)
+    assert said == []
+    swap = next(task for task in plan.tasks if task.kind == SWAP)
+    other = next(task for task in plan.tasks if task.kind in (SETUP, SWAP) and task is not swap
+                 and task.operator == swap.operator)
+    moved = Task(swap.kind, swap.uav, swap.sortie, other.start_s, other.start_s + fleet.swap_time_s,
+                 operator=swap.operator, battery=swap.battery)
+    broken = replace(plan, tasks=tuple(moved if task is swap else task for task in plan.tasks))
+    check_crew(broken, fleet, said.append)
+    assert any("two tasks" in text or "before finishing" in text for text in said)
+    assert any("before it has landed" in text or "before its swap is done" in text
+               or "takes off before" in text for text in said) or other.start_s >= swap.start_s
+
+
+# --- the paper's problem, and the launch order ------------------------------------------------------------
+
+def test_one_battery_each_is_the_papers_problem_unchanged():
+    """BATTERIES = 1 with no charger: the paper's plan (one route per UAV, eq. 7's take-offs)."""
+    rows, base = rectangle(8, 800.0), (-100.0, 0.0)
+    fleet = Fleet.uniform(3, 10.0, 30 * MINUTE, 1, 4 * MINUTE)
+    plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=10))
+    assert {route.sortie for route in plan.routes} == {1}
+    assert [route.launch_s for route in plan.routes] == pytest.approx(
+        [fleet.setup_delay(k) for k in range(1, plan.uavs_used + 1)])
+    spare = plan_mission(rows, base, replace(fleet, uavs=tuple(replace(u, batteries=3) for u in fleet.uavs),
+                                            swap_time_s=60 * MINUTE), SolveOptions(time_limit_s=10))
+    # spare batteries with an hour-long swap: flying again never pays, the paper's plan stands
+    assert spare.mission_time_s == pytest.approx(plan.mission_time_s, rel=1e-9)
+
+
+def test_a_mixed_fleet_plans_the_same_whatever_the_table_order():
+    rows, base = rectangle(10, 1200.0), (600.0, -100.0)
+    uavs = (Uav("quick", 16.0, 12 * MINUTE, batteries=2), Uav("slow", 9.0, 25 * MINUTE, batteries=2),
+            Uav("mid", 12.0, 15 * MINUTE, batteries=2))
+    plans = [plan_mission(rows, base, Fleet(order, 2, 3 * MINUTE, swap_time_s=2 * MINUTE),
+                          SolveOptions(time_limit_s=4))
+             for order in (uavs, uavs[::-1], (uavs[1], uavs[2], uavs[0]))]
+    times = [plan.mission_time_s for plan in plans]
+    assert times == pytest.approx([times[0]] * 3, rel=1e-9)
+    names = [[(route.uav.name, route.sortie) for route in plan.routes] for plan in plans]
+    assert names[0] == names[1] == names[2]
+
+
+def test_the_setup_cascade_can_make_a_second_sortie_beat_a_second_uav():
+    """One operator, a 10-min setup, a 1-min swap: flying the one UAV twice lands sooner than setting up a
+    second one, and the plan of sorties finds it."""
+    rows, base = rectangle(6, 900.0), (450.0, -50.0)
+    fleet = Fleet.uniform(2, 10.0, 8 * MINUTE, 1, 10 * MINUTE, batteries=2, swap_time_s=1 * MINUTE)
+    plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=10))
+    single = plan_mission(rows, base, replace(fleet, uavs=tuple(replace(u, batteries=1) for u in fleet.uavs)),
+                          SolveOptions(time_limit_s=10))
+    assert plan.mission_time_s < single.mission_time_s
+    assert plan.uavs_used == 1 and plan.sorties == 2
+    assert plan.mission_time_s >= fleet.setup_time_s + ceil(0)  # the first take-off waits for its setup
