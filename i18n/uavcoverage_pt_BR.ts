@@ -48,10 +48,6 @@
       <translation>Ao longo da faixa {row}, seguindo o terreno, câmera ligada</translation>
     </message>
     <message>
-      <source>UAV {k} — {name}</source>
-      <translation>VANT {k} — {name}</translation>
-    </message>
-    <message>
       <source>Route of {name}</source>
       <translation>Rota de {name}</translation>
     </message>
@@ -98,6 +94,14 @@
     <message>
       <source>Altitude: {metres:.1f} m above the launch point</source>
       <translation>Altura: {metres:.1f} m acima do ponto de lançamento</translation>
+    </message>
+    <message>
+      <source>Sortie {s}: {start:.1f}–{end:.1f} min</source>
+      <translation>Voo {s}: {start:.1f}–{end:.1f} min</translation>
+    </message>
+    <message>
+      <source>UAV {k} — {name}</source>
+      <translation>VANT {k} — {name}</translation>
     </message>
     <message>
       <source>fixed-wing</source>
@@ -552,8 +556,8 @@
       <translation>VANT {k}, a surtida {s} voa com uma bateria que nunca foi carregada.</translation>
     </message>
     <message>
-      <source>UAV {k}, sortie {s}: its battery's charge does not fit between the swaps.</source>
-      <translation>VANT {k}, surtida {s}: a carga da sua bateria não cabe entre as trocas.</translation>
+      <source>UAV {k}, sortie {s}: its battery is not charged between its landing and its swap.</source>
+      <translation>VANT {k}, voo {s}: sua bateria não é carregada entre o seu pouso e a sua troca.</translation>
     </message>
     <message>
       <source>The fleet is empty: give at least one UAV.</source>
@@ -1072,8 +1076,8 @@
       <translation>Exportar plano para arquivos de missão do piloto automático</translation>
     </message>
     <message>
-      <source>Writes one mission per UAV for the ground station, flying the plan as planned: QGroundControl .plan and/or MAVLink .waypoints (QGC WPL 110, read by Mission Planner and QGroundControl), for ArduPilot or PX4: take-off, the planned speed, a waypoint at each lead-in, row end and lead-out, the camera triggering by distance along each row only, and a landing at the base (fixed-wing: along the planned approach). Files are named &lt;layer&gt;_uav&lt;k&gt;.plan / .waypoints.</source>
-      <translation>Grava uma missão por VANT para a estação de solo, voando o plano como foi planejado: .plan do QGroundControl e/ou .waypoints MAVLink (QGC WPL 110, lido pelo Mission Planner e pelo QGroundControl), para ArduPilot ou PX4: decolagem, a velocidade planejada, um ponto de passagem em cada entrada reta, extremidade de faixa e saída reta, o disparo da câmera por distância apenas ao longo de cada faixa, e um pouso na base (asa fixa: pela aproximação planejada). Os arquivos se chamam &lt;layer&gt;_uav&lt;k&gt;.plan / .waypoints.</translation>
+      <source>Writes one mission per UAV for the ground station, flying the plan as planned: QGroundControl .plan and/or MAVLink .waypoints (QGC WPL 110, read by Mission Planner and QGroundControl), for ArduPilot or PX4: take-off, the planned speed, a waypoint at each lead-in, row end and lead-out, the camera triggering by distance along each row only, and a landing at the base (fixed-wing: along the planned approach). Files are named &lt;layer&gt;_uav&lt;k&gt;.plan / .waypoints, or &lt;layer&gt;_uav&lt;k&gt;_s&lt;n&gt;.plan per sortie n when UAVs fly several (one file per sortie, each from take-off to landing).</source>
+      <translation>Grava uma missão por VANT para a estação de solo, voando o plano como foi planejado: .plan do QGroundControl e/ou .waypoints MAVLink (QGC WPL 110, lido pelo Mission Planner e pelo QGroundControl), para ArduPilot ou PX4: decolagem, a velocidade planejada, um ponto de passagem em cada entrada reta, extremidade de faixa e saída reta, o disparo da câmera por distância apenas ao longo de cada faixa, e um pouso na base (asa fixa: pela aproximação planejada). Os arquivos se chamam &lt;layer&gt;_uav&lt;k&gt;.plan / .waypoints, ou &lt;layer&gt;_uav&lt;k&gt;_s&lt;n&gt;.plan por voo n quando os VANTs fazem vários (um arquivo por voo, cada um da decolagem ao pouso).</translation>
     </message>
     <message>
       <source>Each UAV's mission is, in order: MAV_CMD_NAV_TAKEOFF (22) from the base to the flight altitude (ArduPilot fixed-wing: then a waypoint at the end of the planned climb; PX4 fixed-wing: the take-off item is at the end of the climb, which sets its course); MAV_CMD_DO_CHANGE_SPEED (178) to the plan's speed (fixed-wing airspeed, multirotor ground speed; no wind is modelled); for each row in flight order, MAV_CMD_NAV_WAYPOINT (16) at its lead-in when planned, a waypoint at its start, MAV_CMD_DO_SET_CAM_TRIGG_DIST (206) with the plan's photo spacing, a waypoint at its end, 206 with 0 (camera off), a waypoint at its lead-out when planned; then the landing: fixed-wing MAV_CMD_DO_LAND_START (189), a waypoint at the start of the planned approach, MAV_CMD_NAV_LAND (21) at the base; multirotor MAV_CMD_NAV_LAND at the base. This is the landing pattern QGroundControl itself writes; DO_LAND_START carries the approach position for PX4 and none for ArduPilot (4.2 and later), as QGroundControl does. Altitudes are relative to the launch point (MAV_FRAME_GLOBAL_RELATIVE_ALT). Rows are single waypoints, never a survey item, so the ground station does not lay out a grid of its own. The .plan names the autopilot (firmwareType 3 ArduPilot, 12 PX4) and the vehicle (vehicleType 1 fixed-wing, 2 multirotor) from the routes layer. Without a photo spacing the camera items are left out.</source>
@@ -1148,12 +1152,12 @@
       <translation>Planejar missão de cobertura multi-VANT</translation>
     </message>
     <message>
-      <source>Plans a minimum-time coverage mission for a team of camera UAVs: lays out the rows the camera needs, then decides how many UAVs to launch and which rows each flies, in which order and direction, so that the last UAV lands as early as possible, counting that each operator prepares one UAV at a time and that no flight outlasts its battery (less its reserve). Every time counts how the aircraft flies: a fixed wing's turns and lead-ins, a multirotor's stops, the take-off climb and the landing (FLIGHT_MODEL Paper times straight lines, as the paper). Writes the routes, the waypoints with their times from mission start, the rows with the UAV that flies them and, optionally, the launch schedule and a KML for Google Earth; 'Export plan to autopilot mission files' turns the routes into missions for the ground station.</source>
-      <translation>Planeja uma missão de cobertura de tempo mínimo para uma equipe de VANTs com câmera: traça as faixas de que a câmera precisa e depois decide quantos VANTs lançar e quais faixas cada um percorre, em que ordem e direção, para que o último VANT pouse o mais cedo possível, levando em conta que cada operador prepara um VANT por vez e que nenhum voo excede a sua bateria (menos a sua reserva). Todo tempo considera como a aeronave voa: as curvas e entradas retas de uma asa fixa, as paradas de um multirrotor, a subida após a decolagem e o pouso (o FLIGHT_MODEL Artigo cronometra linhas retas, como o artigo). Grava as rotas, os pontos de passagem com os seus tempos desde o início da missão, as faixas com o VANT que as percorre e, opcionalmente, o cronograma de lançamento e um KML para o Google Earth; 'Exportar plano para arquivos de missão do piloto automático' transforma as rotas em missões para a estação de solo.</translation>
+      <source>Plans a minimum-time coverage mission for a team of camera UAVs: lays out the rows the camera needs, then decides how many UAVs to launch and which rows each flies, in which order and direction, so that the last UAV lands as early as possible, counting that each operator prepares one UAV at a time and that no flight outlasts its battery (less its reserve). Every time counts how the aircraft flies: a fixed wing's turns and lead-ins, a multirotor's stops, the take-off climb and the landing (FLIGHT_MODEL Paper times straight lines, as the paper). Writes the routes, the waypoints with their times from mission start, the rows with the UAV that flies them and, optionally, the crew's schedule and a KML for Google Earth; 'Export plan to autopilot mission files' turns the routes into missions for the ground station. With BATTERIES above 1 (or field CHARGERS) a UAV may land, have its battery swapped and fly again: the plan then chooses the sorties, who swaps when and the launch order too.</source>
+      <translation>Planeja uma missão de cobertura de tempo mínimo para uma equipe de VANTs com câmera: traça as faixas de que a câmera precisa e depois decide quantos VANTs lançar e quais faixas cada um percorre, em que ordem e direção, para que o último VANT pouse o mais cedo possível, levando em conta que cada operador prepara um VANT por vez e que nenhum voo excede a sua bateria (menos a sua reserva). Todo tempo considera como a aeronave voa: as curvas e entradas retas de uma asa fixa, as paradas de um multirrotor, a subida após a decolagem e o pouso (o FLIGHT_MODEL Artigo cronometra linhas retas, como o artigo). Grava as rotas, os pontos de passagem com os seus tempos desde o início da missão, as faixas com o VANT que as percorre e, opcionalmente, o cronograma da equipe e um KML para o Google Earth; 'Exportar plano para arquivos de missão do piloto automático' transforma as rotas em missões para a estação de solo. Com BATTERIES acima de 1 (ou CHARGERS no campo) um VANT pode pousar, ter sua bateria trocada e voar de novo: o plano escolhe então os voos, quem troca quando e também a ordem de lançamento.</translation>
     </message>
     <message>
-      <source>Avellar et al. 2015. The rows are those of 'Compute coverage rows' (eqs. 1–4); the routing MILP of eqs. 5–16 runs on a graph whose node 1 is the base and whose row i joins nodes 2i and 2i + 1. It minimises the mission time, the latest landing max_k T_k (eqs. 5–6), over the M UAVs available; UAV k takes off after the cumulative setup d_k = t_s·ceil(k/O) (eq. 7), t_s the setup time and O the operators; its flight stays within its battery L_k (eq. 8); each row is flown whole, by one UAV (eqs. 9–12); AVOID_DIAGONALS adds constraints 13–14, and the optimiser chooses how many UAVs fly (eqs. 15–16). Balancing Iterative is the paper's second strategy (§3.2): fix the longest route, remove its UAV and rows, solve again for the rest; Weighted, its first, adds ρ·m or ρ·mean(T_k) to the objective. FORMULATION Strong starts from a constructive plan improved by local search and a lower bound from the setup and work structure, lists every set of rows a UAV could fly in a better plan, each with its quickest (Held–Karp) tour, and picks one set per UAV by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest UAV's rows with its neighbours' and solves a model in which each row is one cluster with a direction choice, or searches on. Paper solves eqs. 5–16 as published. Every plan is checked by an independent validator before anything is written.</source>
-      <translation>Avellar et al. 2015. As faixas são as de 'Calcular faixas de cobertura' (eqs. 1–4); o MILP de roteamento das eqs. 5–16 é resolvido num grafo cujo nó 1 é a base e cuja faixa i liga os nós 2i e 2i + 1. Ele minimiza o tempo de missão, o último pouso max_k T_k (eqs. 5–6), sobre os M VANTs disponíveis; o VANT k decola após a preparação acumulada d_k = t_s·ceil(k/O) (eq. 7), t_s o tempo de preparação e O os operadores; seu voo cabe na bateria L_k (eq. 8); cada faixa é percorrida inteira, por um só VANT (eqs. 9–12); AVOID_DIAGONALS acrescenta as restrições 13–14, e o otimizador escolhe quantos VANTs voam (eqs. 15–16). O balanceamento Iterativo é a segunda estratégia do artigo (§3.2): fixa a rota mais longa, retira seu VANT e suas faixas e resolve de novo para o restante; o Ponderado, a primeira, soma ρ·m ou ρ·mean(T_k) ao objetivo. A FORMULATION Forte parte de um plano construtivo melhorado por busca local e de um limite inferior tirado da estrutura de preparação e trabalho, lista todo conjunto de faixas que um VANT poderia percorrer num plano melhor, cada um com seu circuito mais rápido (Held–Karp), e escolhe um conjunto por VANT por particionamento em conjuntos, o que prova o ótimo; quando os conjuntos são demais, resolve de novo as faixas do último VANT junto com as dos vizinhos e resolve um modelo em que cada faixa é um agrupamento com escolha de direção, ou segue buscando. Artigo resolve as eqs. 5–16 como publicadas. Todo plano é conferido por um validador independente antes de qualquer gravação.</translation>
+      <source>Avellar et al. 2015. The rows are those of 'Compute coverage rows' (eqs. 1–4); the routing MILP of eqs. 5–16 runs on a graph whose node 1 is the base and whose row i joins nodes 2i and 2i + 1. It minimises the mission time, the latest landing max_k T_k (eqs. 5–6), over the M UAVs available; UAV k takes off after the cumulative setup d_k = t_s·ceil(k/O) (eq. 7), t_s the setup time and O the operators; its flight stays within its battery L_k (eq. 8); each row is flown whole, by one UAV (eqs. 9–12); AVOID_DIAGONALS adds constraints 13–14, and the optimiser chooses how many UAVs fly (eqs. 15–16). Balancing Iterative is the paper's second strategy (§3.2): fix the longest route, remove its UAV and rows, solve again for the rest; Weighted, its first, adds ρ·m or ρ·mean(T_k) to the objective. FORMULATION Strong starts from a constructive plan improved by local search and a lower bound from the setup and work structure, lists every set of rows a UAV could fly in a better plan, each with its quickest (Held–Karp) tour, and picks one set per UAV by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest UAV's rows with its neighbours' and solves a model in which each row is one cluster with a direction choice, or searches on. Paper solves eqs. 5–16 as published. Several sorties per UAV (issue 17, eqs. 29–39 in the README): each sortie a tour within the battery (eq. 29), a setup before a UAV's first and a swap of SWAP_TIME before each later one, one task at a time per operator (eqs. 30–32), batteries and chargers (eqs. 33–34), the last landing minimised (eq. 35); solved by cutting the rows into sorties strip after strip, local search and ruin-and-recreate over sorties and the crew's task list, with a lower bound from the work, the operators and the rows' indivisibility (eqs. 36–39) and an exact search for jobs of up to 12 rows. Every plan is checked by an independent validator before anything is written.</source>
+      <translation>Avellar et al. 2015. As faixas são as de 'Calcular faixas de cobertura' (eqs. 1–4); o MILP de roteamento das eqs. 5–16 é resolvido num grafo cujo nó 1 é a base e cuja faixa i liga os nós 2i e 2i + 1. Ele minimiza o tempo de missão, o último pouso max_k T_k (eqs. 5–6), sobre os M VANTs disponíveis; o VANT k decola após a preparação acumulada d_k = t_s·ceil(k/O) (eq. 7), t_s o tempo de preparação e O os operadores; seu voo cabe na bateria L_k (eq. 8); cada faixa é percorrida inteira, por um só VANT (eqs. 9–12); AVOID_DIAGONALS acrescenta as restrições 13–14, e o otimizador escolhe quantos VANTs voam (eqs. 15–16). O balanceamento Iterativo é a segunda estratégia do artigo (§3.2): fixa a rota mais longa, retira seu VANT e suas faixas e resolve de novo para o restante; o Ponderado, a primeira, soma ρ·m ou ρ·mean(T_k) ao objetivo. A FORMULATION Forte parte de um plano construtivo melhorado por busca local e de um limite inferior tirado da estrutura de preparação e trabalho, lista todo conjunto de faixas que um VANT poderia percorrer num plano melhor, cada um com seu circuito mais rápido (Held–Karp), e escolhe um conjunto por VANT por particionamento em conjuntos, o que prova o ótimo; quando os conjuntos são demais, resolve de novo as faixas do último VANT junto com as dos vizinhos e resolve um modelo em que cada faixa é um agrupamento com escolha de direção, ou segue buscando. Artigo resolve as eqs. 5–16 como publicadas. Vários voos por VANT (issue 17, eqs. 29–39 no README): cada voo um circuito dentro da bateria (eq. 29), uma preparação antes do primeiro voo de um VANT e uma troca de SWAP_TIME antes de cada um dos seguintes, uma tarefa por vez por operador (eqs. 30–32), baterias e carregadores (eqs. 33–34), o último pouso minimizado (eq. 35); resolvido cortando as faixas em voos faixa a faixa, com busca local e destruição e reconstrução sobre os voos e a lista de tarefas da equipe, com um limite inferior do trabalho, dos operadores e da indivisibilidade das faixas (eqs. 36–39) e uma busca exata para trabalhos de até 12 faixas. Todo plano é conferido por um validador independente antes de qualquer gravação.</translation>
     </message>
     <message>
       <source>routing</source>
@@ -1184,20 +1188,20 @@
       <translation>Onde os VANTs decolam e pousam: clique no mapa ou digite 'x,y [EPSG:código]'. Coloque-o onde a equipe de fato fica: todo voo começa e termina ali, então a ida até a área e a volta contam no tempo de missão e na bateria.</translation>
     </message>
     <message>
-      <source>Where to save the routes: one 3-D line per launched UAV, the path it flies from take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base, or above sea level with a DEM), with its launch order, name, setup, take-off, flight and landing minutes from mission start, length in metres, rows, battery use (percent of the full endurance), vehicle type, speed, turn radius and reserve.</source>
-      <translation>Onde salvar as rotas: uma linha 3-D por VANT lançado, o caminho que ele voa da decolagem ao pouso (subida, curvas, entradas retas, faixas, aproximação; alturas acima da base, ou acima do nível do mar com um DEM), com sua ordem de lançamento, nome, minutos de preparação, decolagem, voo e pouso desde o início da missão, comprimento em metros, faixas, uso da bateria (porcentagem da autonomia total), tipo de veículo, velocidade, raio de curva e reserva.</translation>
+      <source>Where to save the routes: one 3-D line per sortie (per launched UAV when each flies once), the path it flies from take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base, or above sea level with a DEM), with its UAV's launch order, the sortie, name, setup, take-off, flight and landing minutes from mission start, length in metres, rows, battery use (percent of the full endurance), vehicle type, speed, turn radius and reserve.</source>
+      <translation>Onde salvar as rotas: uma linha 3-D por voo (por VANT lançado quando cada um voa uma vez), o caminho que ele voa da decolagem ao pouso (subida, curvas, entradas retas, faixas, aproximação; alturas acima da base, ou acima do nível do mar com um DEM), com a ordem de lançamento do seu VANT, o voo, nome, minutos de preparação, decolagem, voo e pouso desde o início da missão, comprimento em metros, faixas, uso da bateria (porcentagem da autonomia total), tipo de veículo, velocidade, raio de curva e reserva.</translation>
     </message>
     <message>
-      <source>Where to save the waypoints of each UAV's mission, in flight order: UAV, sequence, kind (base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run before a row; row_start, camera on; terrain, along a terrain-following row; row_end, camera off; lead_out, end of the run after it; approach, start of a fixed wing's landing descent), row, height above the base in metres (the points' Z: above sea level with a DEM) and minutes from mission start.</source>
-      <translation>Onde salvar os waypoints da missão de cada VANT, na ordem de voo: VANT, sequência, tipo (base; climb, fim da subida de decolagem de uma asa fixa; lead_in, início da entrada reta antes de uma faixa; row_start, câmera ligada; terrain, ao longo de uma faixa que segue o terreno; row_end, câmera desligada; lead_out, fim da saída reta depois dela; approach, início da descida de pouso de uma asa fixa), faixa, altura acima da base em metros (o Z dos pontos: acima do nível do mar com um DEM) e minutos desde o início da missão.</translation>
+      <source>Where to save the waypoints of each sortie's mission, in flight order: UAV, sortie, sequence (from 1 in each sortie), kind (base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run before a row; row_start, camera on; terrain, along a terrain-following row; row_end, camera off; lead_out, end of the run after it; approach, start of a fixed wing's landing descent), row, height above the base in metres (the points' Z: above sea level with a DEM) and minutes from mission start.</source>
+      <translation>Onde salvar os waypoints da missão de cada voo, na ordem de voo: VANT, voo, sequência (a partir de 1 em cada voo), tipo (base; climb, fim da subida de decolagem de uma asa fixa; lead_in, início da entrada reta antes de uma faixa; row_start, câmera ligada; terrain, ao longo de uma faixa que segue o terreno; row_end, câmera desligada; lead_out, fim da saída reta depois dela; approach, início da descida de pouso de uma asa fixa), faixa, altura acima da base em metros (o Z dos pontos: acima do nível do mar com um DEM) e minutos desde o início da missão.</translation>
     </message>
     <message>
-      <source>Where to save the rows with the UAV that flies each, its place in that UAV's route and the direction flown (forward: from node_a to node_b).</source>
-      <translation>Onde salvar as faixas com o VANT que percorre cada uma, sua posição na rota desse VANT e a direção de voo (forward: de node_a para node_b).</translation>
+      <source>Where to save the rows with the UAV and the sortie that fly each, its place in that sortie and the direction flown (forward: from node_a to node_b).</source>
+      <translation>Onde salvar as faixas com o VANT e o voo que percorrem cada uma, sua posição nesse voo e a direção de voo (forward: de node_a para node_b).</translation>
     </message>
     <message>
-      <source>Optional table for the crew, one row per launched UAV: launch order, the operator who prepares it, when setup starts, take-off and landing (minutes from mission start), flight minutes and battery use.</source>
-      <translation>Tabela opcional para a equipe, uma linha por VANT lançado: ordem de lançamento, o operador que o prepara, início da preparação, decolagem e pouso (minutos desde o início da missão), minutos de voo e uso da bateria.</translation>
+      <source>Optional table for the crew, one row per task in time order: start and end (minutes from mission start), the task (setup, swap, charge, takeoff, landing), the operator who does it (setups and swaps; empty otherwise), the UAV by launch order and name, the sortie, the battery it flies and, for a charge, the charger.</source>
+      <translation>Tabela opcional para a equipe, uma linha por tarefa em ordem de tempo: início e fim (minutos desde o início da missão), a tarefa (setup, swap, charge, takeoff, landing: preparação, troca, carga, decolagem, pouso), o operador que a faz (preparações e trocas; vazio nas demais), o VANT pela ordem de lançamento e pelo nome, o voo, a bateria que ele usa e, numa carga, o carregador.</translation>
     </message>
     <message>
       <source>Optional: where two UAVs of the plan come closer than SEPARATION while less than ALTITUDE_STEP apart in height, one point per conflict (midway between them at their closest), with the two UAVs, from when to when (minutes from mission start), their distance and heights. Empty when the plan is safe.</source>
@@ -1216,8 +1220,8 @@
       <translation>Faixas planejadas</translation>
     </message>
     <message>
-      <source>Launch schedule</source>
-      <translation>Cronograma de lançamento</translation>
+      <source>Crew schedule</source>
+      <translation>Cronograma da equipe</translation>
     </message>
     <message>
       <source>Conflicts</source>
@@ -1408,8 +1412,8 @@
       <translation>A feição {fid} de WAYPOINTS não tem geometria: informe a camada de waypoints gravada por 'Planejar missão de cobertura multi-VANT', com um ponto por waypoint.</translation>
     </message>
     <message>
-      <source>WAYPOINTS has no waypoint of UAV {k}: give the waypoints of the same plan as ROUTES.</source>
-      <translation>WAYPOINTS não tem nenhum ponto de passagem do VANT {k}: informe os pontos de passagem do mesmo plano de ROUTES.</translation>
+      <source>WAYPOINTS has no waypoint of UAV {k}, sortie {s}: give the waypoints of the same plan as ROUTES.</source>
+      <translation>WAYPOINTS não tem ponto de passagem do VANT {k}, voo {s}: informe os pontos de passagem do mesmo plano de ROUTES.</translation>
     </message>
     <message>
       <source>WAYPOINTS feature {fid} holds {count} points: each waypoint is one point. Give the waypoints layer 'Plan multi-UAV coverage mission' wrote.</source>
@@ -1440,8 +1444,8 @@
       <translation>Velocidade em relação ao solo de todos os VANTs nas faixas e entre elas, em metros por segundo; mantenha-a baixa o bastante para fotos nítidas com a sua velocidade do obturador. Típico: 5–12 m/s para um multirrotor, 15–20 m/s para uma asa fixa pequena (o padrão é 15 m/s).</translation>
     </message>
     <message>
-      <source>Optional table for a mixed fleet, one row per UAV in launch order, with columns name, speed_ms (m/s) and max_flight_min (minutes of battery) and, optionally, vehicle_type (fixed_wing or multirotor), e.g. a CSV file of your aircraft. When given it replaces UAVs available, flight speed and battery endurance (and VEHICLE_TYPE where the column is filled); each UAV's turn radius and lead-in follow from its own speed.</source>
-      <translation>Tabela opcional para uma frota mista, uma linha por VANT na ordem de lançamento, com as colunas name, speed_ms (m/s) e max_flight_min (minutos de bateria) e, opcionalmente, vehicle_type (fixed_wing ou multirotor), por exemplo um arquivo CSV das suas aeronaves. Quando informada, substitui VANTs disponíveis, velocidade de voo e autonomia da bateria (e VEHICLE_TYPE onde a coluna estiver preenchida); o raio de curva e a entrada reta de cada VANT decorrem da sua própria velocidade.</translation>
+      <source>Optional table for a mixed fleet, one row per UAV, with columns name, speed_ms (m/s) and max_flight_min (minutes of battery) and, optionally, vehicle_type (fixed_wing or multirotor) and batteries (charged batteries for that UAV), e.g. a CSV file of your aircraft. When given it replaces UAVs available, flight speed and battery endurance (and VEHICLE_TYPE and BATTERIES where the column is filled); each UAV's turn radius and lead-in follow from its own speed. The plan chooses the launch order itself: sorting the table differently gives the same plan.</source>
+      <translation>Tabela opcional para uma frota mista, uma linha por VANT, com as colunas name, speed_ms (m/s) e max_flight_min (minutos de bateria) e, opcionalmente, vehicle_type (fixed_wing ou multirotor) e batteries (baterias carregadas desse VANT), por exemplo um arquivo CSV das suas aeronaves. Quando informada, substitui VANTs disponíveis, velocidade de voo e autonomia da bateria (e VEHICLE_TYPE e BATTERIES onde a coluna estiver preenchida); o raio de curva e a entrada reta de cada VANT decorrem da sua própria velocidade. O plano escolhe ele mesmo a ordem de lançamento: ordenar a tabela de outro jeito dá o mesmo plano.</translation>
     </message>
     <message>
       <source>After each row the UAV turns to a row end on the same side of the area (or flies home), never diagonally across it, so every photo is taken flying along a row and there are no sharp turns. Typical: on (the default); off can shorten the mission a little.</source>
@@ -1466,6 +1470,22 @@
     <message>
       <source>Stop as soon as the plan is proven within this percentage of the best possible mission time. Typical: 0 % (the default: search until optimal or out of time); 1–5 % to finish large surveys sooner.</source>
       <translation>Para assim que o plano estiver comprovadamente dentro desta porcentagem do melhor tempo de missão possível. Típico: 0 % (o padrão: busca até o ótimo ou até acabar o tempo); 1–5 % para terminar antes levantamentos grandes.</translation>
+    </message>
+    <message>
+      <source>How many charged batteries each UAV has at the base. With more than one, a UAV may land, have its battery swapped by an operator and fly again (a new sortie), as crews fly large fields; the plan chooses how many sorties each UAV flies, which rows each sortie covers and who swaps when. Typical: 1 (the default: one flight per UAV, the paper's problem) to 6.</source>
+      <translation>Quantas baterias carregadas cada VANT tem na base. Com mais de uma, um VANT pode pousar, ter sua bateria trocada por um operador e voar de novo (um novo voo), como as equipes voam campos grandes; o plano escolhe quantos voos cada VANT faz, quais faixas cada voo cobre e quem troca quando. Típico: 1 (o padrão: um voo por VANT, o problema do artigo) a 6.</translation>
+    </message>
+    <message>
+      <source>Minutes one operator needs, after a UAV has landed, to check it, swap its battery and launch it again. Only used when UAVs fly more than one sortie. Typical: 2–5 min (the default is 3 min).</source>
+      <translation>Minutos de que um operador precisa, depois que um VANT pousa, para verificá-lo, trocar sua bateria e lançá-lo de novo. Só usado quando os VANTs fazem mais de um voo. Típico: 2–5 min (o padrão é 3 min).</translation>
+    </message>
+    <message>
+      <source>Chargers at the base, each charging one battery at a time: a spent battery goes on a charger when it comes out of its UAV and can fly again once charged, so a UAV may fly more sorties than it has batteries. 0 (the default): no charging in the field.</source>
+      <translation>Carregadores na base, cada um carregando uma bateria por vez: uma bateria gasta vai para um carregador quando sai do seu VANT e pode voar de novo depois de carregada, de modo que um VANT pode fazer mais voos do que tem baterias. 0 (o padrão): sem carga no campo.</translation>
+    </message>
+    <message>
+      <source>Minutes a charger needs to charge one spent battery. Only used with CHARGERS. Typical: 45–90 min (the default is 60 min).</source>
+      <translation>Minutos de que um carregador precisa para carregar uma bateria gasta. Só usado com CHARGERS. Típico: 45–90 min (o padrão é 60 min).</translation>
     </message>
     <message>
       <source>UAVs available (M)</source>
@@ -1516,6 +1536,22 @@
       <translation>Gap de otimalidade aceito (%)</translation>
     </message>
     <message>
+      <source>Charged batteries per UAV</source>
+      <translation>Baterias carregadas por VANT</translation>
+    </message>
+    <message>
+      <source>Battery swap time (min)</source>
+      <translation>Tempo de troca de bateria (min)</translation>
+    </message>
+    <message>
+      <source>Field chargers</source>
+      <translation>Carregadores no campo</translation>
+    </message>
+    <message>
+      <source>Charge time (min)</source>
+      <translation>Tempo de carga (min)</translation>
+    </message>
+    <message>
       <source>FLEET is empty: give one row per UAV, or leave it out to use UAVs available, speed and battery endurance.</source>
       <translation>FLEET está vazia: informe uma linha por VANT ou deixe-a de fora para usar VANTs disponíveis, velocidade de voo e autonomia da bateria.</translation>
     </message>
@@ -1542,6 +1578,10 @@
     <message>
       <source>Paper: eqs. 5–16 exactly as published</source>
       <translation>Artigo: eqs. 5–16 exatamente como publicadas</translation>
+    </message>
+    <message>
+      <source>FLEET row {row}: batteries must be a whole number from 1 to {limit}, got {value}.</source>
+      <translation>FLEET linha {row}: batteries deve ser um número inteiro de 1 a {limit}, veio {value}.</translation>
     </message>
     <message>
       <source>FLEET lacks the column(s) {columns}; it needs name, speed_ms and max_flight_min.</source>
@@ -1704,8 +1744,12 @@
       <translation>Limite inferior comprovado de {bound:.2f} min: o plano está no máximo {gap:.2f} % acima do melhor tempo de missão possível.</translation>
     </message>
     <message>
-      <source>UAV {k} ({name}): {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, lands {land:.1f} min, battery {battery:.0f} %.</source>
-      <translation>VANT {k} ({name}): {rows} faixas, decolagem em {launch:.1f} min, voo de {flight:.1f} min, pouso em {land:.1f} min, bateria {battery:.0f} %.</translation>
+      <source>{sorties} sorties in all, {swaps} battery swaps between them.</source>
+      <translation>{sorties} voos ao todo, {swaps} trocas de bateria entre eles.</translation>
+    </message>
+    <message>
+      <source>UAV {k} ({name}), sortie {s}: {rows} rows, take-off {launch:.1f} min, flight {flight:.1f} min, lands {land:.1f} min, battery {battery:.0f} %.</source>
+      <translation>VANT {k} ({name}), voo {s}: {rows} faixas, decolagem {launch:.1f} min, voo {flight:.1f} min, pousa {land:.1f} min, bateria {battery:.0f} %.</translation>
     </message>
     <message>
       <source>Spacing the take-offs and landings and keeping the UAVs apart: mission time {before:.2f} → {after:.2f} min.</source>

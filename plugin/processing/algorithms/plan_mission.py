@@ -65,8 +65,10 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "how the aircraft flies: a fixed wing's turns and lead-ins, a multirotor's stops, the take-off "
         "climb and the landing (FLIGHT_MODEL Paper times straight lines, as the paper). Writes the routes, "
         "the waypoints with their times from mission start, the rows with the UAV that flies them and, "
-        "optionally, the launch schedule and a KML for Google Earth; 'Export plan to autopilot mission "
-        "files' turns the routes into missions for the ground station.")
+        "optionally, the crew's schedule and a KML for Google Earth; 'Export plan to autopilot mission "
+        "files' turns the routes into missions for the ground station. With BATTERIES above 1 (or field "
+        "CHARGERS) a UAV may land, have its battery swapped and fly again: the plan then chooses the "
+        "sorties, who swaps when and the launch order too.")
     method = tr_noop(
         "Avellar et al. 2015. The rows are those of 'Compute coverage rows' (eqs. 1–4); the routing MILP "
         "of eqs. 5–16 runs on a graph whose node 1 is the base and whose row i joins nodes 2i and 2i + 1. "
@@ -81,8 +83,14 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "UAV could fly in a better plan, each with its quickest (Held–Karp) tour, and picks one set per UAV "
         "by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest "
         "UAV's rows with its neighbours' and solves a model in which each row is one cluster with a "
-        "direction choice, or searches on. Paper solves eqs. 5–16 as published. Every plan is checked by "
-        "an independent validator before anything is written.")
+        "direction choice, or searches on. Paper solves eqs. 5–16 as published. Several sorties per UAV "
+        "(issue 17, eqs. 29–39 in the README): each sortie a tour within the battery (eq. 29), a setup "
+        "before a UAV's first and a swap of SWAP_TIME before each later one, one task at a time per "
+        "operator (eqs. 30–32), batteries and chargers (eqs. 33–34), the last landing minimised (eq. 35); "
+        "solved by cutting the rows into sorties strip after strip, local search and ruin-and-recreate "
+        "over sorties and the crew's task list, with a lower bound from the work, the operators and the "
+        "rows' indivisibility (eqs. 36–39) and an exact search for jobs of up to 12 rows. Every plan is "
+        "checked by an independent validator before anything is written.")
     keywords: ClassVar[tuple[str, ...]] = (tr_noop("coverage"), tr_noop("rows"), tr_noop("routing"),
                                            tr_noop("multi-UAV"), tr_noop("fleet"), tr_noop("schedule"),
                                            tr_noop("optimisation"), "MILP", tr_noop("search and rescue"),
@@ -102,26 +110,29 @@ class PlanMissionAlgorithm(UavAlgorithm):
         add_separation_parameters(self)
         add_terrain_parameters(self)  # issue 18: DEM, TERRAIN_MODE, TERRAIN_SPACING, MIN_CLEARANCE
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROUTES", tr("UAV routes"), SOURCE_LINE),
-                 tr("Where to save the routes: one 3-D line per launched UAV, the path it flies from "
-                    "take-off to landing (climb, turns, lead-ins, rows, approach; heights above the base, or "
-                    "above sea level with a DEM), with its launch order, name, setup, take-off, flight and "
-                    "landing minutes from mission start, length in metres, rows, battery use (percent of "
-                    "the full endurance), vehicle type, speed, turn radius and reserve."))
+                 tr("Where to save the routes: one 3-D line per sortie (per launched UAV when each flies "
+                    "once), the path it flies from take-off to landing (climb, turns, lead-ins, rows, "
+                    "approach; heights above the base, or above sea level with a DEM), with its UAV's "
+                    "launch order, the sortie, name, setup, take-off, flight and landing minutes from "
+                    "mission start, length in metres, rows, battery use (percent of the full endurance), "
+                    "vehicle type, speed, turn radius and reserve."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_WAYPOINTS", tr("Waypoints"), SOURCE_POINT),
-                 tr("Where to save the waypoints of each UAV's mission, in flight order: UAV, sequence, kind "
+                 tr("Where to save the waypoints of each sortie's mission, in flight order: UAV, sortie, "
+                    "sequence (from 1 in each sortie), kind "
                     "(base; climb, end of a fixed wing's take-off climb; lead_in, start of the straight run "
                     "before a row; row_start, camera on; terrain, along a terrain-following row; row_end, "
                     "camera off; lead_out, end of the run after it; approach, start of a fixed wing's "
                     "landing descent), row, height above the base in metres (the points' Z: above sea "
                     "level with a DEM) and minutes from mission start."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_ROWS", tr("Planned rows"), SOURCE_LINE),
-                 tr("Where to save the rows with the UAV that flies each, its place in that UAV's route "
-                    "and the direction flown (forward: from node_a to node_b)."))
-        self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Launch schedule"), SOURCE_TABLE,
+                 tr("Where to save the rows with the UAV and the sortie that fly each, its place in that "
+                    "sortie and the direction flown (forward: from node_a to node_b)."))
+        self.add(QgsProcessingParameterFeatureSink("OUTPUT_SCHEDULE", tr("Crew schedule"), SOURCE_TABLE,
                                                    optional=True),
-                 tr("Optional table for the crew, one row per launched UAV: launch order, the operator who "
-                    "prepares it, when setup starts, take-off and landing (minutes from mission start), "
-                    "flight minutes and battery use."))
+                 tr("Optional table for the crew, one row per task in time order: start and end (minutes "
+                    "from mission start), the task (setup, swap, charge, takeoff, landing), the operator "
+                    "who does it (setups and swaps; empty otherwise), the UAV by launch order and name, the "
+                    "sortie, the battery it flies and, for a charge, the charger."))
         self.add(QgsProcessingParameterFeatureSink("OUTPUT_CONFLICTS", tr("Conflicts"), SOURCE_POINT,
                                                    optional=True),
                  tr("Optional: where two UAVs of the plan come closer than SEPARATION while less than "
