@@ -117,7 +117,7 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
             raise SolveCancelled()
         if costs.key(improved) < costs.key(best):
             best = improved
-    current, kicks = best, RuinRecreate(costs, random.Random(seed))
+    current, kicks = best, RuinRecreate(costs, random.Random(seed))  # nosec B311  # search kicks, not secrets
     search = LocalSearch(costs, end, should_stop)
     while time.monotonic() < end and costs.key(best)[0] > target:
         if should_stop():
