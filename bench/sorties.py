@@ -60,7 +60,9 @@ from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.plan_builder import build_sortie_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.routing.backends import silence_highs_banner
-from uavcoverage.plugin.core.routing.graph import end_node, path_time, start_node
+from uavcoverage.plugin.core.routing.bounds import flight_lower_bounds
+from uavcoverage.plugin.core.routing.graph import end_node, path_time, row_trips, start_node
+from uavcoverage.plugin.core.routing.instance import RoutingInstance
 from uavcoverage.plugin.core.sorties.schedule import Crew, timeline
 
 MODEL = FlightModel(vehicle_type="multirotor", lead_in_m=20.0, climb_rate_ms=2.5, descent_rate_ms=1.5,
@@ -69,6 +71,8 @@ RESERVE = 0.2
 TOLERANCE = 1e-6
 GAP_TARGET = 0.05
 MINUTE = 60.0
+SHORT_S = 10.0
+"""A second, shorter plan of each instance: how much the last 50 s of the 60 s bring."""
 
 
 @dataclass(frozen=True)
@@ -241,7 +245,8 @@ def ours(rows, base, fleet: Fleet, times: np.ndarray, limit: float) -> dict:
     return {"status": plan.status, "mission": plan.mission_time_s, "bound": plan.lower_bound_s,
             "gap": plan.gap, "elapsed": elapsed, "uavs": plan.uavs_used, "sorties": plan.sorties,
             "per_uav": max(r.sortie for r in plan.routes), "problems": list(report.problems),
-            "longest_flight": max(r.flight_time_s for r in plan.routes)}
+            "longest_flight": max(r.flight_time_s for r in plan.routes),
+            "flown": sum(r.flight_time_s for r in plan.routes)}
 
 
 def run_instance(instance: Instance, limit: float) -> dict:
@@ -252,8 +257,14 @@ def run_instance(instance: Instance, limit: float) -> dict:
               "a": baseline(rows, base, fleet, times, {0: list(range(1, len(rows) + 1))}, {0: total}),
               "b": baseline(rows, base, fleet, times, dict(enumerate(strips(len(rows), fleet.size))),
                             {k: uav.batteries for k, uav in enumerate(fleet.uavs)}),
-              "ours": ours(rows, base, fleet, times, limit)}
+              "ours": ours(rows, base, fleet, times, limit),
+              "short": ours(rows, base, fleet, times, SHORT_S) if limit > SHORT_S else None}
     o, a, b = record["ours"], record["a"], record["b"]
+    instance_ = RoutingInstance(times, np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)]),
+                                np.array([uav.usable_flight_s for uav in fleet.uavs]))
+    if "sorties" in o:
+        record["work"] = float(flight_lower_bounds(instance_)[o["sorties"]])
+    record["far_trip"] = float(row_trips(times[0]).max()) / fleet.uavs[0].usable_flight_s
     print(f"{instance.name:>16}: ours {fmt(o.get('mission'), 1)} s {o['status']} gap {pct(o.get('gap'))} "
           f"in {o['elapsed']:.1f} s | (a) {a['mission']:.1f} s, {a['sorties']} sorties | (b) "
           f"{b['mission']:.1f} s, {b['sorties']} sorties | problems "
@@ -310,6 +321,20 @@ def results_table(records: list[dict]) -> list[str]:
                    f"{b['sorties']} (≤ {max(b['needed'].values())} per UAV){b_label} | "
                    f"{ratio(o.get('mission'), a['mission'])} | {ratio(o.get('mission'), b['mission'])} | "
                    f"{'WORSE than ' + ' and '.join(flags) if flags else 'no'} | {valid} |")
+    return out
+
+
+def gap_table(records: list[dict], limit: float) -> list[str]:
+    out = [f"| instance | ours at {SHORT_S:g} s (min) | ours {limit:g} s / {SHORT_S:g} s | Σ flight "
+           "of ours (min) | W(S) (min) "
+           "| Σ flight / W(S) | farthest row's trip / L |",
+           "|---|---:|---:|---:|---:|---:|---:|"]
+    for r in records:
+        o, short = r["ours"], r.get("short") or {}
+        out.append(f"| {r['instance'].name} | {mins(short.get('mission'))} | "
+                   f"{ratio(o.get('mission'), short.get('mission'))} | {mins(o.get('flown'))} | "
+                   f"{mins(r.get('work'))} | {ratio(o.get('flown'), r.get('work'))} | "
+                   f"{r['far_trip']:.2f} |")
     return out
 
 
@@ -373,8 +398,8 @@ def notes(records: list[dict]) -> list[str]:
                            f"on a UAV against {have} batteries allowed; given "
                            f"{sum(base['extra'].values())} more in all (a crew would bring them), "
                            "so this baseline is flown with more batteries than ours may use.")
-        for key, label in (("ours", "ours"), ("a", "(a)"), ("b", "(b)")):
-            for problem in r[key].get("problems", []):
+        for key, label in (("ours", "ours"), ("short", "ours at 10 s"), ("a", "(a)"), ("b", "(b)")):
+            for problem in (r.get(key) or {}).get("problems", []):
                 out.append(f"- INVALID {r['instance'].name} {label}: {problem}")
         if "message" in r["ours"]:
             out.append(f"- {r['instance'].name}: plan_mission raised InfeasibleMission: "
@@ -448,6 +473,23 @@ def report(records: list[dict], limit: float, elapsed: float, command: str) -> s
            "## Summary",
            "",
            *summary(records, limit),
+           "",
+           "## Reading the gaps",
+           "",
+           f"*ours at {SHORT_S:g} s*: the same instance planned with `time_limit_s={SHORT_S:g}` "
+           "(validated too). "
+           "*W(S)*: the work term of the lower bound (eq. 36, `routing.bounds.flight_lower_bounds`) at "
+           "the number of sorties S that ours flies — the least total flight of S tours that the bound "
+           "assumes (each tour's leg out of the base to the nearest row ends, every row end to end, the "
+           "cheapest leg out of each row); *Σ flight*: what our sorties fly in total. *farthest row's "
+           "trip / L*: base → farthest row → base (flown alone) over the usable battery L: the share of a "
+           "battery that the transit to the far rows takes. A gap alone cannot tell a weak bound from a "
+           "weak plan; where Σ flight / W(S) is well above 1, the bound counts far less transit than our "
+           f"sorties fly (whether a plan could fly that little is not known), and where {limit:g} s "
+           f"/ {SHORT_S:g} s is 1 "
+           f"the search had stopped improving within {SHORT_S:g} s.",
+           "",
+           *gap_table(records, limit),
            ]
     extra = notes(records)
     if extra:
