@@ -8,7 +8,7 @@ its flight is ``start + Σ step + home`` over the pass coefficients of :class:`.
 sorties the way a crew flies a large field, strip after strip: the next sortie goes to the UAV of the m used
 that would take off first (:class:`.schedule.Crew`), and flies the longest run of the next rows it can
 within ``fill``·L_k, each row in the better direction (a dynamic programme over the directions). Several m
-and fill factors are tried.
+and fill factors are tried, and the plan a crew would make by hand: the area in equal strips, one per UAV.
 
 **Local search** (:class:`LocalSearch`). On the UAV that lands last: move one of its rows into another
 sortie (best place and direction), hand its last sortie to another UAV or to one not yet used, merge two
@@ -189,20 +189,26 @@ def sweep_order(rows: int, lines: Sequence[int] | None) -> list[int]:
 
 
 def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fill: float,
-              land_by: float | None = None) -> SortiePlan | None:
+              land_by: float | None = None, strips: bool = False) -> SortiePlan | None:
     """Strip after strip (module docstring) with the UAVs ``slots``; with ``land_by`` every sortie is cut to
-    land by then (a UAV that cannot fly the next row in time is done). None when the rows are not all
-    flown (batteries run out, or nobody can land by ``land_by``)."""
+    land by then (a UAV that cannot fly the next row in time is done); with ``strips`` the rows are first
+    split into one run of equal row counts per UAV, each UAV flying its own (the plan a crew makes by hand).
+    None when the rows are not all flown (batteries run out, or nobody can land by ``land_by``)."""
     fleet = costs.fleet
     crew = Crew(fleet, record=False)
     plan = SortiePlan({slot: [] for slot in slots})
-    remaining, done = list(sweep), set()
-    while remaining:
+    shared = list(sweep)
+    queues = dict.fromkeys(slots, shared)
+    if strips:
+        cuts = np.linspace(0, len(sweep), len(slots) + 1).round().astype(int)
+        queues = {slot: list(sweep[cuts[i]:cuts[i + 1]]) for i, slot in enumerate(slots)}
+    done: set[int] = set()
+    while any(queues.values()):
         options = []
         for slot in slots:
             sortie = len(plan.sorties[slot]) + 1
             limit = fleet.max_sorties(slot)
-            spent = slot in done or (limit is not None and sortie > limit)
+            spent = slot in done or not queues[slot] or (limit is not None and sortie > limit)
             placed = None if spent else crew.place(slot, sortie)
             if placed is not None:
                 options.append((placed.takeoff_s, sortie, slots.index(slot), slot))
@@ -212,11 +218,11 @@ def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fi
         cap = costs.cap(slot) * fill
         if land_by is not None:
             cap = min(cap, land_by - takeoff)
-        flight, passes = _longest_run(costs, slot, remaining, cap)
+        flight, passes = _longest_run(costs, slot, queues[slot], cap)
         if not passes:
             done.add(slot)
             continue
-        del remaining[:len(passes)]
+        del queues[slot][:len(passes)]
         plan.sorties[slot].append(passes)
         plan.order.append((slot, len(plan.sorties[slot])))
         crew.serve(slot, len(plan.sorties[slot]), flight, recharge=True)

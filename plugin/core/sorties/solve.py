@@ -94,12 +94,14 @@ def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan
     starts = [plan for plan in seeds if costs.feasible(plan)]
     for m in range(1, costs.fleet.size + 1):
         made = [plan for plan in (construct(costs, slots[:m], sweep, fill) for fill in FILLS) if plan]
+        strips = construct(costs, slots[:m], sweep, 1.0, strips=True)
         if should_stop():
             raise SolveCancelled()
         if made:
             high = min(costs.key(plan)[0] for plan in made)
             timed = construct_by_deadline(costs, slots[:m], sweep, low, high, should_stop)
             starts += made + ([timed] if timed is not None else [])
+        starts += [strips] if strips is not None else []
     return sorted(starts, key=costs.key)
 
 
