@@ -38,6 +38,7 @@ import math
 import os
 import platform
 import statistics
+import subprocess  # nosec B404: git, to name the code measured
 import sys
 import time
 from dataclasses import dataclass, replace
@@ -407,7 +408,22 @@ def notes(records: list[dict]) -> list[str]:
     return out
 
 
-def report(records: list[dict], limit: float, elapsed: float, command: str) -> str:
+def provenance() -> str:
+    """The commit measured, and whether plugin/ differs from it (other work in the same tree)."""
+    def git(*args: str) -> str:
+        done = subprocess.run(["git", "-C", str(REPO), *args], capture_output=True, text=True,  # nosec
+                              check=False)
+        return done.stdout.strip() if done.returncode == 0 else ""
+
+    commit = git("rev-parse", "--short", "HEAD")
+    if not commit:
+        return "not a git checkout"
+    dirty = [line[3:] for line in git("status", "--porcelain", "--", "plugin").splitlines()]
+    return f"commit {commit}, " + (f"plugin/ with uncommitted changes in {', '.join(dirty)}" if dirty
+                                   else "plugin/ as committed")
+
+
+def report(records: list[dict], limit: float, elapsed: float, command: str, source: str) -> str:
     from importlib.metadata import version
 
     out = ["# Several sorties per UAV against the crew's own plans — issue 17, point 6", "",
@@ -415,7 +431,7 @@ def report(records: list[dict], limit: float, elapsed: float, command: str) -> s
            f"({platform.machine()}, {os.cpu_count()} cores, {platform.system()} {platform.release()}), "
            f"Python {platform.python_version()}, numpy {np.__version__}, highspy {version('highspy')}; "
            f"{elapsed / 60:.1f} min in all. Command: `{command}` (see its docstring). Plans run in this "
-           "process, one after the other; times are wall-clock.",
+           f"process, one after the other; times are wall-clock. Code measured: {source}.",
            "",
            "## Set-up",
            "",
@@ -503,12 +519,13 @@ def main() -> None:
     parser.add_argument("--only", nargs="*", help="instance names to run (prints the report, writes nothing)")
     args = parser.parse_args()
     started = time.monotonic()
+    source = provenance()
     chosen = [i for i in INSTANCES if not args.only or i.name in args.only]
     silence_highs_banner()
     records = [run_instance(instance, args.time_limit) for instance in chosen]
     command = ".venv/bin/python bench/sorties.py" + ("" if args.time_limit == 60 else
                                                      f" --time-limit {args.time_limit:g}")
-    text = report(records, args.time_limit, time.monotonic() - started, command)
+    text = report(records, args.time_limit, time.monotonic() - started, command, source)
     if args.only:
         print(text)
     else:
