@@ -22,6 +22,7 @@ from uavcoverage.plugin.core.sorties.bound import sorties_lower_bound
 from uavcoverage.plugin.core.sorties.exact import exact_plan
 from uavcoverage.plugin.core.sorties.schedule import timeline
 from uavcoverage.plugin.core.sorties.search import SortieCosts, canonical_slots, construct
+from uavcoverage.plugin.core.sorties.work_bound import sortie_work_bound
 
 MINUTE = 60.0
 
@@ -93,6 +94,8 @@ def test_the_bound_never_beats_brute_force_and_the_exact_search_meets_it(job):
     optimum = brute_force_sorties(times, fleet)
     bound = sorties_lower_bound(instance, fleet)
     assert bound <= optimum * (1 + 1e-9)
+    work = sortie_work_bound(instance, fleet, time.monotonic() + 30.0, lambda: False)
+    assert bound <= sorties_lower_bound(instance, fleet, work) <= optimum * (1 + 1e-9)
     costs = SortieCosts(instance, fleet)
     sweep = list(range(costs.rows))
     start = next((plan for fill in (1.0, 0.8) for m in range(fleet.size, 0, -1)
@@ -202,3 +205,18 @@ def test_the_setup_cascade_can_make_a_second_sortie_beat_a_second_uav():
     assert plan.mission_time_s < single.mission_time_s
     assert plan.uavs_used == 1 and plan.sorties == 2
     assert plan.mission_time_s >= fleet.setup_time_s + ceil(0)  # the first take-off waits for its setup
+
+
+def test_the_lp_work_bound_sees_the_transit_to_far_rows():
+    """Rows far from the base (each sortie flies most of its battery getting there and back): the LP over
+    sorties (eqs. 50–51) proves more than the combinatorial bound, and never more than a plan flies."""
+    rows = rectangle(40, 400.0, 40.0)
+    fleet = Fleet.uniform(3, 12.0, 12 * MINUTE, 2, 3 * MINUTE, batteries=4, swap_time_s=2 * MINUTE)
+    times, instance = geometric(rows, (200.0, -1500.0), fleet)
+    instance = replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
+    work = sortie_work_bound(instance, fleet, time.monotonic() + 30.0, lambda: False)
+    plan = plan_mission(rows, (200.0, -1500.0), fleet, SolveOptions(time_limit_s=5), times=times)
+    flown = sum(route.flight_time_s + fleet.swap_time_s for route in plan.routes)
+    assert 0 < work <= flown * (1 + 1e-9)
+    assert sorties_lower_bound(instance, fleet) < sorties_lower_bound(instance, fleet, work) \
+        <= plan.mission_time_s * (1 + 1e-9)

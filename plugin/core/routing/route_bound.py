@@ -34,7 +34,7 @@ u(step) = ⌊t(step)/δ⌋. A tour of flight ≤ c has Σ u ≤ ⌊c/δ⌋ (the 
 the sum), so Ω_k(T) = {walks from the base through passes, consecutive passes of different rows, home,
 with Σ u ≤ ⌊c_k(T)/δ⌋} contains every tour within c_k(T). Walks may revisit a row (not elementary),
 which only enlarges Ω_k: the bound gets weaker, never invalid. A second search prices walks without
-2-cycles (no row r, then q, then r again: :class:`_PairPricer`), a smaller Ω_k that still holds every
+2-cycles (no row r, then q, then r again: :class:`PairPricer`), a smaller Ω_k that still holds every
 tour, so a stronger bound, as valid; it starts from the first one's bound. δ is at most the shortest
 step, so every step has u ≥ 1 and the longest-prize walk is a DP over (units used, last pass):
 
@@ -100,7 +100,7 @@ _FLOOR = 1e-9
 
 
 @dataclass(frozen=True)
-class _Passes:
+class Passes:
     """One slot's costs between passes (p = 2r + o), in seconds."""
 
     start: np.ndarray
@@ -111,7 +111,7 @@ class _Passes:
     """(P,) end of p → base."""
 
     @classmethod
-    def of(cls, times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> _Passes:
+    def of(cls, times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> Passes:
         """Held–Karp's leg coefficients (:class:`.held_karp.PassLegs`), one index per pass."""
         legs = PassLegs.of(times_k, rows, avoid_diagonals)
         return cls(legs.start.reshape(-1), legs.step.reshape(2 * rows, 2 * rows), legs.home.reshape(-1))
@@ -127,13 +127,13 @@ def _units(seconds: np.ndarray, delta: float, missing: int) -> np.ndarray:
     return np.where(finite, np.maximum(units, 0), missing)
 
 
-class _Pricer:
+class Pricer:
     """The DP of the module docstring for one slot's times at one grid δ, up to ``limit`` units.
 
     The table has ``limit + 2`` rows of −inf (walks of negative units) above the rows τ = 0 … limit, so
     that every predecessor (τ − u) reads a row; a step longer than ``limit`` reads the padding."""
 
-    def __init__(self, passes: _Passes, delta: float, limit: int):
+    def __init__(self, passes: Passes, delta: float, limit: int):
         self.limit, self.pad = limit, limit + 2
         self.start = _units(passes.start, delta, limit + 1)
         self.step = np.minimum(_units(passes.step, delta, limit + 1), limit + 1)       # (P', P)
@@ -158,7 +158,7 @@ class _Pricer:
         flat = best.reshape(-1)
         for first in range(int(self.start.min()) + 1, limit + 1, self.block):
             if should_stop():
-                raise _Stopped()
+                raise PricingStopped()
             taus = np.arange(first, min(first + self.block, limit + 1))
             reach = flat.take(taus[:, None, None] * count + self.offsets[None]).max(axis=2)   # (b, P)
             rows = best[taus + pad]
@@ -179,10 +179,10 @@ class _Pricer:
         found.sort(reverse=True)
         price = found[0][0] if found else -inf
         kept = found[:COLUMNS_PER_SLOT]
-        return price, [(value, self._visits(tables, tau, p, prize, rows), tau + int(self.home[p]))
+        return price, [(value, self.trace(tables, tau, p, prize, rows), tau + int(self.home[p]))
                        for value, tau, p in kept]
 
-    def _visits(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
+    def trace(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
                 rows: int) -> np.ndarray:
         """The rows of a walk achieving best(τ, p), followed back through the table."""
         best, visits = tables[0], np.zeros(rows)
@@ -197,13 +197,13 @@ class _Pricer:
         return visits                             # not reached: a finite value has a way back
 
 
-class _PairPricer(_Pricer):
+class PairPricer(Pricer):
     """The DP without 2-cycles: no walk flies row r, then row q, then row r again (every tour is such a
     walk, so Ω_k is still a relaxation, a smaller one). Per (τ, p) it keeps the best prize and the row
     flown before p, and the best prize of a walk with another row before p; a walk on to a pass of row
     r reads the first unless that row is r (the classic 2-cycle elimination)."""
 
-    def __init__(self, passes: _Passes, delta: float, limit: int):
+    def __init__(self, passes: Passes, delta: float, limit: int):
         super().__init__(passes, delta, limit)
         self.row_from = self.came_from // 2                                  # (P, D)
         self.row_of = np.arange(len(self.start)) // 2
@@ -221,7 +221,7 @@ class _PairPricer(_Pricer):
         passes = np.arange(count)[None, :]
         for first in range(int(self.start.min()) + 1, limit + 1, self.block):
             if should_stop():
-                raise _Stopped()
+                raise PricingStopped()
             taus = np.arange(first, min(first + self.block, limit + 1))
             index = taus[:, None, None] * count + self.offsets[None]                # (b, P, D)
             reach = np.where(flats[1].take(index) == self.row_of[None, :, None], flats[2].take(index),
@@ -237,7 +237,7 @@ class _PairPricer(_Pricer):
             second[taus + pad] = np.where(from_base, value, np.maximum(other, here))
         return best, before, second
 
-    def _visits(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
+    def trace(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
                 rows: int) -> np.ndarray:
         best, before, second = tables
         visits, first = np.zeros(rows), True                  # first: the walk of best(τ, p), else second's
@@ -257,7 +257,7 @@ class _PairPricer(_Pricer):
         return visits
 
 
-class _Stopped(Exception):
+class PricingStopped(Exception):
     """The caller asked to stop, or the time is up."""
 
 
@@ -309,7 +309,7 @@ class RouteBound:
     complete: bool
     """Both bisections ran to :data:`BISECTION_GAP` (False: stopped, or out of grid)."""
     two_cycle_free: bool
-    """The bound is that of the walks without 2-cycles (:class:`_PairPricer`), not only the plain walks'."""
+    """The bound is that of the walks without 2-cycles (:class:`PairPricer`), not only the plain walks'."""
 
 
 def route_lower_bound(instance: RoutingInstance, upper_s: float, lower_s: float | None = None,
@@ -338,7 +338,7 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
         for pairs in (False, True):               # the plain walks first (quicker), then without 2-cycles
             _bisect(_Search(instance, float(upper_s), stop, pairs), figures, float(upper_s), on_bound)
             figures[4] += 1
-    except _Stopped:
+    except PricingStopped:
         pass
     bound, trials, certified, columns, phases = figures
     return RouteBound(max(bound, known), known, int(trials), int(certified), int(columns), phases == 2,
@@ -382,17 +382,17 @@ class _Search:
         return [min(float(inst.batteries[k]) * (1 + TOLERANCE), trial - float(inst.setup_delays[k]))
                 * (1 + TOLERANCE) for k in self.slots]
 
-    def _pricers(self, times: np.ndarray, caps: list[float]) -> dict[int, tuple[_Pricer, float]]:
+    def _pricers(self, times: np.ndarray, caps: list[float]) -> dict[int, tuple[Pricer, float]]:
         pricers = {}
         for leader in set(self.leader):
-            passes = _Passes.of(times[leader], self.rows, self.instance.avoid_diagonals)
+            passes = Passes.of(times[leader], self.rows, self.instance.avoid_diagonals)
             biggest = max(c for c, k in zip(caps, self.leader) if k == leader)
             if biggest <= 0:
                 continue
             delta = min(biggest / GRID_STEPS, passes.shortest()) * (1 - 1e-6)
             if delta <= 0 or biggest / delta > MAX_GRID:
-                raise _Stopped()
-            kind = _PairPricer if self.pairs else _Pricer
+                raise PricingStopped()
+            kind = PairPricer if self.pairs else Pricer
             pricers[leader] = (kind(passes, delta, floor(biggest / delta * (1 + _FLOOR))), delta)
         return pricers
 
@@ -411,7 +411,7 @@ class _Search:
         center, best = None, -inf                 # the duals of the best certificate value so far
         for _ in range(MAX_ROUNDS):
             if self.stop():
-                raise _Stopped()
+                raise PricingStopped()
             restricted, duals = master.solve()
             if restricted <= CERTIFY:
                 return False                      # a point of P(T) (over relaxed walks): no proof

@@ -49,9 +49,10 @@ ROUNDING_S = 1e-6
 """Seconds of slack in eq. 39's comparisons: a sum in another order may differ in its last bits."""
 
 
-def sorties_lower_bound(instance: RoutingInstance, fleet: Fleet) -> float:
+def sorties_lower_bound(instance: RoutingInstance, fleet: Fleet, sortie_work_s: float = 0.0) -> float:
     """The least mission time any plan of sorties of ``fleet`` over the rows of ``instance`` (its times and
-    eqs. 13–14) can have (module docstring), seconds; inf when no (m, S) is allowed."""
+    eqs. 13–14) can have (module docstring), seconds; inf when no (m, S) is allowed. ``sortie_work_s``, a
+    proven least Σ (F + t_w) over the sorties (:mod:`.work_bound`, eq. 50), adds eq. 51 for each m."""
     fastest = np.min(np.asarray(instance.times, dtype=float), axis=0)
     trips = row_trips(fastest)
     work = flight_lower_bounds(instance)
@@ -78,6 +79,7 @@ def sorties_lower_bound(instance: RoutingInstance, fleet: Fleet) -> float:
         crew_bound = (m * setup + swaps * swap) / operators + float(trips.min())        # eq. 38
         bounds = np.maximum(np.maximum(uav_bound, crew_bound), row_bound)
         least = float(bounds[allowed].min())
+        least = max(least, (takeoffs[:m].sum() + sortie_work_s - m * swap) / m)             # eq. 51
         if least < best:
             best = min(best, max(least, _row_level(rows_by, takeoffs[:m], len(trips), least)))
     return best

@@ -1,6 +1,7 @@
 """The pipeline for plans of sorties (issue 17): bound, constructions, local search, the exact search.
 
-1. The bound of eqs. 36–38 (:mod:`.bound`); no (m, S) allowed: infeasible.
+1. The bound of eqs. 36–39 (:mod:`.bound`); no (m, S) allowed: infeasible. After the constructions, when
+   the best is not proven, the LP work bound of :mod:`.work_bound` (eqs. 50–51) raises it.
 2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, and the
    given seed plans (the single-sortie plan of :mod:`..routing.pipeline`, when one exists); the best few
    go on.
@@ -33,11 +34,15 @@ from .search import (
     construct,
     construct_by_deadline,
 )
+from .work_bound import sortie_work_bound
 
 SEARCH_SHARE = 0.25
 """Share of the time limit for the local search when the exact search may follow."""
 STARTS = 3
 """Constructions taken on to the local search."""
+WORK_BOUND_SHARE = 0.3
+WORK_BOUND_MAX_S = 20.0
+"""Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50)."""
 
 
 @dataclass(frozen=True)
@@ -68,6 +73,13 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
         return None
     hear = on_progress or (lambda mission, lower: None)
     hear(costs.key(starts[0])[0], bound)
+    if costs.key(starts[0])[0] > bound * (1 + max(mip_gap, TOLERANCE)):
+        work_end = time.monotonic() + min(WORK_BOUND_MAX_S, (deadline - time.monotonic()) * WORK_BOUND_SHARE)
+        work = sortie_work_bound(instance, fleet, work_end, should_stop)
+        if should_stop():
+            raise SolveCancelled()
+        bound = max(bound, sorties_lower_bound(instance, fleet, work))
+        hear(costs.key(starts[0])[0], bound)
     target = bound * (1 + max(mip_gap, TOLERANCE))
     exact_possible = exact_applies(costs)
     share = SEARCH_SHARE if exact_possible else 1.0
