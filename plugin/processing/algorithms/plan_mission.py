@@ -84,13 +84,15 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "by set partitioning, which proves the optimum; when the sets are too many it re-solves the latest "
         "UAV's rows with its neighbours' and solves a model in which each row is one cluster with a "
         "direction choice, or searches on. Paper solves eqs. 5–16 as published. Several sorties per UAV "
-        "(issue 17, eqs. 29–39 in the README): each sortie a tour within the battery (eq. 29), a setup "
+        "(issue 17, eqs. 29–39, 50–51 in the README): each sortie a tour within the battery (eq. 29), a "
+        "setup "
         "before a UAV's first and a swap of SWAP_TIME before each later one, one task at a time per "
         "operator (eqs. 30–32), batteries and chargers (eqs. 33–34), the last landing minimised (eq. 35); "
         "solved by cutting the rows into sorties strip after strip, local search and ruin-and-recreate "
         "over sorties and the crew's task list, with a lower bound from the work, the operators and the "
-        "rows' indivisibility (eqs. 36–39) and an exact search for jobs of up to 12 rows. Every plan is "
-        "checked by an independent validator before anything is written.")
+        "rows' indivisibility (eqs. 36–39) and from an LP covering the rows by sorties (eqs. 50–51), and "
+        "an exact search for jobs of up to 12 rows. Every plan is checked by an independent validator "
+        "before anything is written.")
     keywords: ClassVar[tuple[str, ...]] = (tr_noop("coverage"), tr_noop("rows"), tr_noop("routing"),
                                            tr_noop("multi-UAV"), tr_noop("fleet"), tr_noop("schedule"),
                                            tr_noop("optimisation"), "MILP", tr_noop("search and rescue"),
