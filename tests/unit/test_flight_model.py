@@ -25,6 +25,7 @@ from uavcoverage.plugin.core.flight.vehicle import (
 )
 from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
+from uavcoverage.plugin.core.mission.flown_check import check_flown_route
 from uavcoverage.plugin.core.mission.plan import (
     APPROACH,
     BASE,
@@ -496,3 +497,23 @@ def test_turn_radius_from_bank_and_default_lead_ins():
     assert default_lead_in("fixed_wing", 15.0, None) == 45.0         # 3 s = 45 m
     assert isclose(default_lead_in("multirotor", 10.0, 2.5), 100 / 5.0)
     assert default_lead_in("multirotor", 10.0, None) == 0.0
+
+
+def test_a_base_on_a_rows_line_keeps_the_multirotors_stops():
+    """A row whose line runs through the base: the ways out and home run straight along it, yet the
+    multirotor stops at the lead-in start and the lead-out end, as its plan times it; the independent check
+    counts those stops (it used to merge the runs and find the plan 4 s too long: an internal error)."""
+    rows = rectangle(1, 600.0, 40.0)
+    model = FlightModel(vehicle_type="multirotor", lead_in_m=20.0, climb_rate_ms=2.5, descent_rate_ms=1.5,
+                        acceleration_ms2=2.5, altitude_m=60.0)
+    fleet = Fleet.uniform(1, 10.0, 30 * 60.0, 1, 60.0, flight=model)
+    base = (1000.0, rows[0].start[1])                        # on the row's line, beyond its end
+    plan = plan_mission(rows, base, fleet, SolveOptions(time_limit_s=5))   # its own check passes
+    route = plan.routes[0]
+    said: list[str] = []
+    check_flown_route(route, said.append)
+    assert said == []
+    assert all(abs(y - base[1]) < 1e-9 for _, y, _ in route.flown.points), "the whole flight on one line"
+    # out, lead-in + row + lead-out, home: three stop-to-stop runs, each v/a longer than at cruise
+    length = route.length_m
+    assert route.flight_time_s == pytest.approx(length / 10.0 + 3 * 10.0 / 2.5 + 60 / 2.5 + 60 / 1.5)

@@ -33,11 +33,12 @@ def _run_time(length_m: float, speed: float, acceleration: float | None) -> floa
     return 2.0 * sqrt(length_m / acceleration)
 
 
-def _horizontal_runs(points) -> list[float]:
-    """Lengths of the straight horizontal runs of the line, split where it changes direction or stops
-    to climb or descend."""
+def _horizontal_runs(points, stops: frozenset[int] = frozenset()) -> list[float]:
+    """Lengths of the straight horizontal runs of the line, split where it changes direction (a turn or
+    a reversal), stops to climb or descend, or at the vertices ``stops`` (a commanded waypoint it stops at,
+    even when the way on is straight ahead)."""
     runs, current, previous = [], 0.0, None
-    for a, b in pairwise(points):
+    for index, (a, b) in enumerate(pairwise(points)):
         dx, dy = b[0] - a[0], b[1] - a[1]
         step = hypot(dx, dy)
         if step <= SAME_POINT_M:
@@ -46,7 +47,10 @@ def _horizontal_runs(points) -> list[float]:
             current, previous = 0.0, None
             continue
         direction = (dx / step, dy / step)
-        if previous is not None and abs(direction[0] * previous[1] - direction[1] * previous[0]) > 1e-9:
+        turned = previous is not None and (
+            abs(direction[0] * previous[1] - direction[1] * previous[0]) > 1e-9
+            or direction[0] * previous[0] + direction[1] * previous[1] < 0)
+        if previous is not None and (turned or index in stops):
             runs.append(current)
             current = 0.0
         current, previous = current + step, direction
@@ -55,13 +59,23 @@ def _horizontal_runs(points) -> list[float]:
     return runs
 
 
+def _stops(route: UavRoute) -> frozenset[int]:
+    """The line's vertices where the route's multirotor stops: every mark but a row's terrain marks and,
+    with a lead-in, the row's two ends (lead-in, row and lead-out are one segment at speed, eq. 22)."""
+    indices = _vertex_indices(route)
+    if indices is None:
+        return frozenset()
+    through = (TERRAIN, ROW_START, ROW_END) if route.uav.flight.lead_in_m > 0 else (TERRAIN,)
+    return frozenset(i for i, mark in zip(indices, route.flown.marks) if mark.kind not in through)
+
+
 def time_from_line(route: UavRoute) -> float:
     """Seconds to fly the route's line under its UAV's model, recomputed from the vertices."""
     model, speed, points = route.uav.flight, route.uav.speed_ms, route.flown.points
     if model.vehicle_type == "fixed_wing":
         return sum(hypot(b[0] - a[0], b[1] - a[1]) for a, b in pairwise(points)) / speed
     acceleration = model.acceleration_ms2
-    seconds = sum(_run_time(run, speed, acceleration) for run in _horizontal_runs(points))
+    seconds = sum(_run_time(run, speed, acceleration) for run in _horizontal_runs(points, _stops(route)))
     times = route.flown.times or (0.0,) * len(points)
     for (a, b), (t_a, t_b) in zip(pairwise(points), pairwise(times)):
         rate = model.climb_rate_ms if b[2] > a[2] else model.descent_rate_ms
