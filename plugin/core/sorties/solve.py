@@ -40,6 +40,8 @@ SEARCH_SHARE = 0.25
 """Share of the time limit for the local search when the exact search may follow."""
 STARTS = 3
 """Constructions taken on to the local search."""
+START_SHARE = 0.3
+"""Of the time limit, the constructions' share (at least one is always made)."""
 WORK_BOUND_SHARE = 0.3
 WORK_BOUND_MAX_S = 20.0
 """Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50)."""
@@ -68,7 +70,7 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     if bound == float("inf"):
         return None
     costs = SortieCosts(instance, fleet)
-    starts = _starts(costs, sweep, seeds, bound, should_stop)
+    starts = _starts(costs, sweep, seeds, bound, time.monotonic() + time_limit_s * START_SHARE, should_stop)
     if not starts:
         return None
     hear = on_progress or (lambda mission, lower: None)
@@ -98,20 +100,24 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     return SortieResult(tours, list(best.order), mission, status, min(bound, mission))
 
 
-def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan], low: float,
+def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan], low: float, end: float,
             should_stop: Callable[[], bool]) -> list[SortiePlan]:
-    """The feasible seeds and the constructions for every m — each fill, and cut to land by the least
-    mission time reached (bisection from the bound ``low``) — best first."""
+    """The feasible seeds and the constructions for every m, the whole fleet first — each fill, cut to land
+    by the least mission time reached (bisection from the bound ``low``), and equal strips — best first;
+    no new m is begun after ``end`` once there is a plan."""
     slots = canonical_slots(costs.fleet)
     starts = [plan for plan in seeds if costs.feasible(plan)]
-    for m in range(1, costs.fleet.size + 1):
+    stop = lambda: should_stop() or time.monotonic() > end  # noqa: E731
+    for m in range(costs.fleet.size, 0, -1):
+        if starts and time.monotonic() > end:
+            break
         made = [plan for plan in (construct(costs, slots[:m], sweep, fill) for fill in FILLS) if plan]
         strips = construct(costs, slots[:m], sweep, 1.0, strips=True)
         if should_stop():
             raise SolveCancelled()
         if made:
             high = min(costs.key(plan)[0] for plan in made)
-            timed = construct_by_deadline(costs, slots[:m], sweep, low, high, should_stop)
+            timed = construct_by_deadline(costs, slots[:m], sweep, low, high, stop)
             starts += made + ([timed] if timed is not None else [])
         starts += [strips] if strips is not None else []
     return sorted(starts, key=costs.key)
