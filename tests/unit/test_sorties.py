@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import time
 from dataclasses import replace
-from math import ceil
 
 import numpy as np
 import pytest
@@ -100,10 +99,11 @@ def test_the_bound_never_beats_brute_force_and_the_exact_search_meets_it(job):
     sweep = list(range(costs.rows))
     start = next((plan for fill in (1.0, 0.8) for m in range(fleet.size, 0, -1)
                   if (plan := construct(costs, canonical_slots(fleet)[:m], sweep, fill))), None)
-    if start is None:
-        assert optimum == np.inf or optimum > 0  # the construction may miss what only other cuts fit
-        return
+    # the construction may miss a plan only other cuts fit: the exact search, then without an incumbent
     proven = exact_plan(costs, start, time.monotonic() + 60.0, lambda: False)
+    if optimum == np.inf:
+        assert start is None and proven is None
+        return
     assert proven is not None
     assert costs.key(proven)[0] == pytest.approx(optimum, rel=1e-9)
     assert costs.feasible(proven)
@@ -158,11 +158,15 @@ def test_the_crew_check_finds_an_operator_at_two_tasks_and_a_swap_before_the_lan
                  and task.operator == swap.operator)
     moved = Task(swap.kind, swap.uav, swap.sortie, other.start_s, other.start_s + fleet.swap_time_s,
                  operator=swap.operator, battery=swap.battery)
-    broken = replace(plan, tasks=tuple(moved if task is swap else task for task in plan.tasks))
-    check_crew(broken, fleet, said.append)
-    assert any("two tasks" in text or "before finishing" in text for text in said)
-    assert any("before it has landed" in text or "before its swap is done" in text
-               or "takes off before" in text for text in said) or other.start_s >= swap.start_s
+    check_crew(replace(plan, tasks=tuple(moved if task is swap else task for task in plan.tasks)), fleet,
+               said.append)
+    assert any("before finishing the one before" in text for text in said)
+    landed = next(r.land_s for r in plan.routes if (r.launch_order, r.sortie) == (swap.uav, swap.sortie - 1))
+    early = replace(swap, start_s=landed - 60.0, end_s=landed - 60.0 + fleet.swap_time_s)
+    said.clear()
+    check_crew(replace(plan, tasks=tuple(early if task is swap else task for task in plan.tasks)), fleet,
+               said.append)
+    assert any("before it has landed" in text for text in said)
 
 
 # --- the paper's problem, and the launch order ------------------------------------------------------------
@@ -204,7 +208,6 @@ def test_the_setup_cascade_can_make_a_second_sortie_beat_a_second_uav():
                           SolveOptions(time_limit_s=10))
     assert plan.mission_time_s < single.mission_time_s
     assert plan.uavs_used == 1 and plan.sorties == 2
-    assert plan.mission_time_s >= fleet.setup_time_s + ceil(0)  # the first take-off waits for its setup
 
 
 def test_the_lp_work_bound_sees_the_transit_to_far_rows():

@@ -45,10 +45,11 @@ def exact_applies(costs: SortieCosts) -> bool:
     return costs.rows <= MAX_EXACT_ROWS and not fleet.chargers and fleet.launch_interval_s == 0 and same_times
 
 
-def exact_plan(costs: SortieCosts, incumbent: SortiePlan, deadline: float,
+def exact_plan(costs: SortieCosts, incumbent: SortiePlan | None, deadline: float,
                should_stop: Callable[[], bool]) -> SortiePlan | None:
     """The optimal plan (``incumbent`` itself when nothing beats it), or None when the jobs are not
-    small enough (module docstring) or the search does not end by ``deadline``."""
+    small enough (module docstring), the search does not end by ``deadline``, or, without an incumbent,
+    no plan exists."""
     instance = costs.instance
     if not exact_applies(costs):
         return None
@@ -59,7 +60,8 @@ def exact_plan(costs: SortieCosts, incumbent: SortiePlan, deadline: float,
         if should_stop():
             raise SolveCancelled() from None
         return None
-    search = _Search(costs, table.masks.tolist(), table.flights.tolist(), costs.key(incumbent)[0], deadline,
+    search = _Search(costs, table.masks.tolist(), table.flights.tolist(),
+                     costs.key(incumbent)[0] if incumbent is not None else float("inf"), deadline,
                      should_stop)
     try:
         search.covers(0, [], 0.0)

@@ -164,7 +164,7 @@ class SortieCosts:
             setups = [i for i, (_, sortie) in enumerate(plan.order) if sortie == 1]
             plan.order.insert(setups[-1] + 1 if setups else 0, key)
             return
-        line = timeline(self.fleet, self.flights(_without(plan, slot)), _order_without(plan.order, key))
+        line = timeline(self.fleet, self.flights(_without(plan, slot)), _renumbered(plan.order, *key))
         ready = line.landings[(slot, key[1] - 1)]
         starts = {(task.uav, task.sortie): task.start_s for task in line.tasks if task.operator is not None}
         after = plan.order.index((slot, key[1] - 1)) + 1
@@ -381,10 +381,6 @@ def _without(plan: SortiePlan, slot: int) -> SortiePlan:
     if not trimmed.sorties[slot]:
         del trimmed.sorties[slot]
     return trimmed
-
-
-def _order_without(order: list[FlightKey], key: FlightKey) -> list[FlightKey]:
-    return [flight for flight in order if flight != key]
 
 
 def _renumbered(order: list[FlightKey], slot: int, count: int) -> list[FlightKey]:

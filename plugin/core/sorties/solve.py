@@ -71,6 +71,9 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
         return None
     costs = SortieCosts(instance, fleet)
     starts = _starts(costs, sweep, seeds, bound, time.monotonic() + time_limit_s * START_SHARE, should_stop)
+    if not starts and exact_applies(costs):        # no construction fits: a small job may still have a plan
+        proven = exact_plan(costs, None, deadline, should_stop)
+        starts = [proven] if proven is not None else []
     if not starts:
         return None
     hear = on_progress or (lambda mission, lower: None)
