@@ -291,7 +291,8 @@ def write_turn(limit: float, heuristic_s: float, pipeline_s: float | None) -> No
              f"within {limit:g} s on {sum(r['details'].complete for r in RECORDS)} of {len(RECORDS)}",
              f"- route bound never below today's: {all(r['route'] >= r['comb'] for r in RECORDS)} on all "
              f"{len(RECORDS)}",
-             f"- 1-min load average as each instance started (2 would be both cores busy before it): "
+             f"- 1-min load average as each instance started (this run's own process counts for about 1; "
+             f"more means other work shared the {os.cpu_count()} cores): "
              f"{min(r['load'] for r in RECORDS):.2f}–{max(r['load'] for r in RECORDS):.2f}",
              "", "## Per instance", "",
              "battery × = the batteries ÷ the instance's own; plan = heuristic V after the heuristic's "
