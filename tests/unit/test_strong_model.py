@@ -50,8 +50,10 @@ def milp_finds_nothing(*args, **kwargs):
 
 @pytest.fixture
 def milp_only(monkeypatch):
-    """The strong model without its set-partitioning step (the path of instances too large for it)."""
+    """The strong model without its set-partitioning and branch-and-price steps (the path of instances too
+    large for them: the branch-and-price proves the small ones of these tests, see test_branch_price)."""
     monkeypatch.setattr(pipeline, "solve_by_partition", lambda *args, **kwargs: None)
+    monkeypatch.setattr(pipeline, "BRANCH_PRICE_MAX_ROWS", 0)
 
 
 @pytest.fixture(params=["partition", "milp"])

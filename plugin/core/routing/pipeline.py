@@ -14,15 +14,18 @@ A solve runs these stages, all of them sharing one :class:`.budget.Deadline` and
 5. :func:`_route_bound` — the route LP bound of :mod:`.route_bound` (the set-partitioning master's LP
    over relaxed tours, searched over V up to the best plan), for a share of the time left: a higher
    bound, and the end of the solve when the best plan meets it.
-6. :func:`_regions` — on instances small enough for the MILP, the latest UAV's regions re-solved
+6. :func:`_branch_and_price` — where the route bound stops short of the best plan, the branch-and-price
+   of :mod:`.branch_price` on its LP (up to :data:`.branch_price.BRANCH_PRICE_MAX_ROWS` rows), for a share
+   of the time left: a proof that the best plan is optimal within the gap, or a better plan.
+7. :func:`_regions` — on instances small enough for the MILP, the latest UAV's regions re-solved
    exactly (:mod:`.region_search`).
-7. :func:`_search` — the heuristic's local search goes on from the best plan while it gains.
-8. :func:`_strong_milp` — the MILP of :mod:`.strong_model` for the time left, started from the
+8. :func:`_search` — the heuristic's local search goes on from the best plan while it gains.
+9. :func:`_strong_milp` — the MILP of :mod:`.strong_model` for the time left, started from the
    best plan (the solver's first incumbent, so its cutoff). Instances whose leg count exceeds
    :data:`.budget.MAX_LEGS` are not handed to it (building and solving them would not finish in a
-   useful time): stage 7 then gets all of the time left, and its plan comes back with its gap.
+   useful time): stage 8 then gets all of the time left, and its plan comes back with its gap.
 
-Stages 2, 4, 6 and 7 serve the min-max objective (eq. 5) only (stage 5's bound on V holds for every
+Stages 2, 4, 6, 7 and 8 serve the min-max objective (eq. 5) only (stage 5's bound on V holds for every
 objective; it proves a plan optimal for min-max only). The pipeline never returns a plan
 slower than the best one it knew, reports every better plan and the bound to ``on_progress``, and
 says "infeasible" only when that is proven and no plan is known.
@@ -48,6 +51,7 @@ import numpy as np
 from ..errors import SolveCancelled
 from .backends import ProgressHook, make_solver, silence_highs_banner
 from .bounds import count_bounds
+from .branch_price import BRANCH_PRICE_MAX_ROWS, BRANCH_PRICE_MAX_S, BRANCH_PRICE_SHARE, branch_and_price
 from .budget import (
     HEURISTIC_MAX_S,
     HEURISTIC_SHARE,
@@ -64,7 +68,7 @@ from .budget import (
     TOLERANCE,
     Deadline,
 )
-from .graph import path_time, position_of
+from .graph import path_time, position_of, row_count
 from .heuristic import heuristic_tours
 from .instance import (
     DEFAULT_RHO,
@@ -291,6 +295,37 @@ def _route_bound(run: _Solve) -> RoutingResult | None:
     return None
 
 
+def _branch_and_price(run: _Solve) -> RoutingResult | None:
+    """The branch-and-price of :mod:`.branch_price` from the best plan, for
+    :data:`.branch_price.BRANCH_PRICE_SHARE` of the time left (at most
+    :data:`.branch_price.BRANCH_PRICE_MAX_S`). Min-max, with a plan, up to
+    :data:`.branch_price.BRANCH_PRICE_MAX_ROWS` rows only. Reports each better plan it finds; ends the solve
+    when its tree closes (the best plan optimal within the gap)."""
+    instance, settings = run.instance, run.settings
+    if not settings.minmax or run.start is None or row_count(instance.node_count) > BRANCH_PRICE_MAX_ROWS:
+        return None
+    seconds = min(run.deadline.share_of_rest(BRANCH_PRICE_SHARE), BRANCH_PRICE_MAX_S)
+    if seconds <= 0:
+        return None
+
+    def better(tours: Tours) -> None:
+        run.start = canonical_tours(instance, tours)
+        run.report(instance.mission_time(run.start))
+
+    def hear(bound: float) -> None:
+        run.lower = max(run.lower, bound)
+        run.report(instance.mission_time(run.start))
+
+    silence_highs_banner()
+    proof = branch_and_price(instance, run.start, run.lower, settings.mip_gap, settings.is_canceled,
+                             run.deadline.at(seconds), better, hear)
+    if settings.is_canceled():
+        raise SolveCancelled()
+    if proof.closed:
+        return run.result(run.start, OPTIMAL, run.lower)
+    return None
+
+
 def _partition(run: _Solve) -> RoutingResult | None:
     """The exact set partitioning of :mod:`.set_partition` over every tour that could beat the best
     plan, listed within :data:`.budget.PARTITION_SHARE` of the limit (at most
@@ -362,7 +397,7 @@ def _strong_milp(run: _Solve) -> RoutingResult:
 
 
 _OPENING: tuple[Callable[[_Solve], RoutingResult | None], ...] = (
-    _bound, _quick_partition, _heuristic, _partition, _route_bound, _regions, _search)
+    _bound, _quick_partition, _heuristic, _partition, _route_bound, _branch_and_price, _regions, _search)
 """The stages before the MILP, in order. Each improves the best plan or the bound of the solve and
 returns the answer when it ends the solve; :func:`_strong_milp` closes every solve."""
 

@@ -166,9 +166,9 @@ class Pricer:
             best[taus + pad] = rows
         return (best,)
 
-    def walks(self, tables: tuple[np.ndarray, ...], cap_units: int, prize: np.ndarray, rows: int):
-        """(price, [(prize, visits per row, units)] of the best walks by distinct last pass) within
-        ``cap_units``."""
+    def walks(self, tables: tuple[np.ndarray, ...], cap_units: int, prize: np.ndarray):
+        """(price, [(prize, passes in flight order, units)] of the best walks by distinct last pass)
+        within ``cap_units``."""
         best, ends = tables[0], cap_units - self.home
         found = []
         for p in np.nonzero(ends >= 0)[0]:
@@ -179,22 +179,24 @@ class Pricer:
         found.sort(reverse=True)
         price = found[0][0] if found else -inf
         kept = found[:COLUMNS_PER_SLOT]
-        return price, [(value, self.trace(tables, tau, p, prize, rows), tau + int(self.home[p]))
+        return price, [(value, self.walk(tables, tau, p, prize), tau + int(self.home[p]))
                        for value, tau, p in kept]
 
     def trace(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
-                rows: int) -> np.ndarray:
-        """The rows of a walk achieving best(τ, p), followed back through the table."""
-        best, visits = tables[0], np.zeros(rows)
-        while tau >= 0:
-            visits[p // 2] += 1
-            if tau == self.start[p] and best[tau + self.pad, p] == prize[p]:
-                return visits
+              rows: int) -> np.ndarray:
+        """The rows of a walk achieving best(τ, p): how often it flies each."""
+        return visits_of(self.walk(tables, tau, p, prize), rows)
+
+    def walk(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray) -> tuple[int, ...]:
+        """The passes of a walk achieving best(τ, p), in flight order, followed back through the table."""
+        best, passes = tables[0], [p]
+        while tau >= 0 and (tau != self.start[p] or best[tau + self.pad, p] != prize[p]):
             value = best[tau + self.pad, p] - prize[p]
             earlier = best[tau - self.units_from[p] + self.pad, self.came_from[p]]
             j = int(np.argmin(np.abs(earlier - value)))
             tau, p = tau - int(self.units_from[p, j]), int(self.came_from[p, j])
-        return visits                             # not reached: a finite value has a way back
+            passes.append(p)
+        return tuple(reversed(passes))
 
 
 class PairPricer(Pricer):
@@ -237,15 +239,13 @@ class PairPricer(Pricer):
             second[taus + pad] = np.where(from_base, value, np.maximum(other, here))
         return best, before, second
 
-    def trace(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
-                rows: int) -> np.ndarray:
+    def walk(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray) -> tuple[int, ...]:
         best, before, second = tables
-        visits, first = np.zeros(rows), True                  # first: the walk of best(τ, p), else second's
+        passes, first = [p], True                  # first: the walk of best(τ, p), else second's
         while tau >= 0:
-            visits[p // 2] += 1
             here = (best if first else second)[tau + self.pad, p]
             if tau == self.start[p] and here == prize[p] and (first == (before[tau + self.pad, p] == -1)):
-                return visits
+                return tuple(reversed(passes))
             at = tau - self.units_from[p] + self.pad
             came = self.came_from[p]
             reach = np.where(before[at, came] == p // 2, second[at, came], best[at, came])
@@ -254,14 +254,20 @@ class PairPricer(Pricer):
             j = int(np.argmin(np.abs(reach - (here - prize[p]))))
             first = bool(before[at[j], came[j]] != p // 2)
             tau, p = tau - int(self.units_from[p, j]), int(came[j])
-        return visits
+            passes.append(p)
+        return tuple(reversed(passes))           # not reached: a finite value has a way back
+
+
+def visits_of(passes: tuple[int, ...], rows: int) -> np.ndarray:
+    """(R,) how often a walk of these passes (p = 2r + o) flies each row."""
+    return np.bincount(np.asarray(passes, dtype=np.int64) // 2, minlength=rows).astype(float)
 
 
 class PricingStopped(Exception):
     """The caller asked to stop, or the time is up."""
 
 
-class _Master:
+class RestrictedMaster:
     """The restricted phase-one master at one T: rows r = 0 … R − 1 (covered once), then one row per slot
     (at most one walk); the columns u_r first, then the walks found."""
 
@@ -290,6 +296,50 @@ class _Master:
         self.highs.run()
         duals = np.array(self.highs.getSolution().row_dual)
         return float(self.highs.getInfo().objective_function_value), duals
+
+    def walk_values(self) -> np.ndarray:
+        """λ of the walks, in the order they were added (after :meth:`solve`)."""
+        return np.array(self.highs.getSolution().col_value)[self.rows:]
+
+
+PROVEN, POINT, UNDECIDED = "proven", "point", "undecided"
+"""What :func:`generate_columns` ends with: the certificate proves P(T) empty; the master found a point of
+P(T) (over the walks priced); neither (out of rounds, or no walk to add without a proof)."""
+
+Walks = list  # of (slot index, passes, visits, units)
+PriceAt = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[float, Walks]]
+"""(π to price at, the master's row duals clipped to 1, all its duals) → (certificate value at π, walks of
+positive reduced cost at the master's duals)."""
+
+
+def generate_columns(master: RestrictedMaster, price: PriceAt, stop: Callable[[], bool],
+                     found: Callable[[Walks], None]) -> str:
+    """Column generation on ``master`` (its walks added as ``price`` finds them, each batch also handed
+    to ``found``) until the certificate of the module docstring proves P(T) empty (:data:`PROVEN`), the
+    master reaches a point of P(T) (:data:`POINT`), or neither can be had (:data:`UNDECIDED`)."""
+    rows, center, best = master.rows, None, -inf  # the duals of the best certificate value so far
+    for _ in range(MAX_ROUNDS):
+        if stop():
+            raise PricingStopped()
+        restricted, duals = master.solve()
+        if restricted <= CERTIFY:
+            return POINT
+        prize = np.minimum(duals[:rows], 1.0)
+        points = [prize] if center is None else [SMOOTHING * center + (1 - SMOOTHING) * prize, prize]
+        for point in points:                      # smoothed duals first; the master's own if they add none
+            value, walks = price(point, prize, duals)
+            if value > best:
+                center, best = point, value
+            if value > CERTIFY:
+                return PROVEN
+            if walks:
+                break
+        if not walks:
+            return UNDECIDED
+        for index, _, visits, _ in walks:
+            master.add(index, visits)
+        found(walks)
+    return UNDECIDED
 
 
 @dataclass(frozen=True)
@@ -336,7 +386,7 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
     figures = [known, 0, 0, 0, 0]                 # bound, trials, certified, columns, phases ended
     try:
         for pairs in (False, True):               # the plain walks first (quicker), then without 2-cycles
-            _bisect(_Search(instance, float(upper_s), stop, pairs), figures, float(upper_s), on_bound)
+            _bisect(WalkSearch(instance, float(upper_s), stop, pairs), figures, float(upper_s), on_bound)
             figures[4] += 1
     except PricingStopped:
         pass
@@ -345,7 +395,7 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
                       phases == 2)
 
 
-def _bisect(search: _Search, figures: list, high: float, on_bound: Callable[[float], None] | None) -> None:
+def _bisect(search: WalkSearch, figures: list, high: float, on_bound: Callable[[float], None] | None) -> None:
     """Bisect over T from ``figures[0]`` (proven) up to ``high``, raising ``figures[0]`` at each proof."""
     while high - figures[0] > BISECTION_GAP * high:
         trial = 0.5 * (figures[0] + high)
@@ -360,7 +410,7 @@ def _bisect(search: _Search, figures: list, high: float, on_bound: Callable[[flo
         figures[3] += search.columns - columns
 
 
-class _Search:
+class WalkSearch:
     """The column generation of one instance at any trial T ≤ ``upper``: one grid δ per times class (set
     by the largest cap at ``upper``, so a walk keeps its units from trial to trial) and one pool of the
     walks found, each handed to the master of every later trial whose cap it fits."""
@@ -374,8 +424,8 @@ class _Search:
         times = np.asarray(instance.times, dtype=float)
         self.leader = [leader[k] for k in self.slots]
         self.pricers = self._pricers(times, self._caps(upper))
-        self.pool: list[tuple[int, np.ndarray, int]] = []
-        """(slot index, visits per row, units) of every walk found so far."""
+        self.pool: Walks = []
+        """(slot index, passes, visits per row, units) of every walk found so far."""
 
     def _caps(self, trial: float) -> list[float]:
         inst = self.instance
@@ -383,7 +433,10 @@ class _Search:
                 * (1 + TOLERANCE) for k in self.slots]
 
     def _pricers(self, times: np.ndarray, caps: list[float]) -> dict[int, tuple[Pricer, float]]:
-        pricers = {}
+        self.passes: dict[int, Passes] = {}
+        """By times class (its leader slot), the costs between passes."""
+        self.grid: dict[int, tuple[float, int]] = {}
+        """By times class, δ and the DP's limit in units."""
         for leader in set(self.leader):
             passes = Passes.of(times[leader], self.rows, self.instance.avoid_diagonals)
             biggest = max(c for c, k in zip(caps, self.leader) if k == leader)
@@ -392,9 +445,19 @@ class _Search:
             delta = min(biggest / GRID_STEPS, passes.shortest()) * (1 - 1e-6)
             if delta <= 0 or biggest / delta > MAX_GRID:
                 raise PricingStopped()
-            kind = PairPricer if self.pairs else Pricer
-            pricers[leader] = (kind(passes, delta, floor(biggest / delta * (1 + _FLOOR))), delta)
-        return pricers
+            self.passes[leader], self.grid[leader] = passes, (delta, floor(biggest / delta * (1 + _FLOOR)))
+        return self.pricers_with(lambda passes: passes)
+
+    def pricers_with(self, edit: Callable[[Passes], Passes]) -> dict[int, tuple[Pricer, float]]:
+        """By times class, the pricer (and its δ) of the walks over ``edit``'s costs between passes (the
+        same grid: a walk keeps its units)."""
+        kind = PairPricer if self.pairs else Pricer
+        return {leader: (kind(edit(passes), *self.grid[leader]), self.grid[leader][0])
+                for leader, passes in self.passes.items()}
+
+    def cap_units(self, trial: float) -> list[int]:
+        """Per slot index, ⌊c_k(T)/δ⌋ at T = ``trial`` (−1: the slot flies nothing)."""
+        return self._cap_units(self._caps(trial))
 
     def _cap_units(self, caps: list[float]) -> list[int]:
         """Per slot index, ⌊c_k/δ⌋ (−1: the slot flies nothing at this trial)."""
@@ -403,48 +466,40 @@ class _Search:
 
     def certified(self, trial: float) -> bool:
         """Whether the certificate of the module docstring proves V > ``trial``."""
-        units = self._cap_units(self._caps(trial))
-        master = _Master(self.rows, len(self.slots))
-        for index, visits, used in self.pool:
+        units = self.cap_units(trial)
+        master = RestrictedMaster(self.rows, len(self.slots))
+        for index, _, visits, used in self.pool:
             if used <= units[index]:
                 master.add(index, visits)
-        center, best = None, -inf                 # the duals of the best certificate value so far
-        for _ in range(MAX_ROUNDS):
-            if self.stop():
-                raise PricingStopped()
-            restricted, duals = master.solve()
-            if restricted <= CERTIFY:
-                return False                      # a point of P(T) (over relaxed walks): no proof
-            prize = np.minimum(duals[:self.rows], 1.0)
-            points = [prize] if center is None else [SMOOTHING * center + (1 - SMOOTHING) * prize, prize]
-            for point in points:                  # smoothed duals first; the master's own if they add none
-                value, found = self._price(units, point, prize, duals)
-                if value > best:
-                    center, best = point, value
-                if value > CERTIFY:
-                    return True
-                if found:
-                    break
-            if not found:
-                return False
-            for index, visits, _ in found:
-                master.add(index, visits)
-            self.pool += found
-            self.columns += len(found)
-        return False
 
-    def _price(self, units: list[int], point: np.ndarray, prize: np.ndarray, duals: np.ndarray):
-        """The certificate's value Σ π − Σ max(0, price_k) at π = ``point``, and the walks best at
-        ``point`` of positive reduced cost at the master's duals (``prize``, ``duals``): (slot index,
-        visits, units)."""
-        value, found = float(point.sum()), []
-        per_pass = np.repeat(point, 2)
-        tables = {leader: pricer.table(per_pass, self.stop) for leader, (pricer, _) in self.pricers.items()}
-        for index, (cap_units, leader) in enumerate(zip(units, self.leader)):
-            if cap_units < 0:
-                continue
-            price, walks = self.pricers[leader][0].walks(tables[leader], cap_units, per_pass, self.rows)
-            value -= max(0.0, price)
-            found += [(index, visits, used) for _, visits, used in walks
-                      if float(visits @ prize) + duals[self.rows + index] > CERTIFY]
-        return value, found
+        def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
+            return price_walks(self.pricers, self.leader, units, point, prize, duals, self.stop)
+
+        def keep(walks: Walks) -> None:
+            self.pool += walks
+            self.columns += len(walks)
+
+        return generate_columns(master, price, self.stop, keep) == PROVEN
+
+
+def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], units: list[int],
+                point: np.ndarray, prize: np.ndarray, duals: np.ndarray, stop: Callable[[], bool]
+                ) -> tuple[float, Walks]:
+    """The certificate's value Σ π − Σ max(0, price_k) at π = ``point``, and the walks best at ``point``
+    of positive reduced cost at the master's duals (``prize``, ``duals``): (slot index, passes, visits,
+    units). ``pricers`` by times class (its leader slot), ``leaders`` and ``units`` (⌊c_k/δ⌋, −1 for none)
+    per slot index."""
+    rows = len(point)
+    value, found = float(point.sum()), []
+    per_pass = np.repeat(point, 2)
+    tables = {leader: pricer.table(per_pass, stop) for leader, (pricer, _) in pricers.items()}
+    for index, (cap_units, leader) in enumerate(zip(units, leaders)):
+        if cap_units < 0:
+            continue
+        price, walks = pricers[leader][0].walks(tables[leader], cap_units, per_pass)
+        value -= max(0.0, price)
+        for _, passes, used in walks:
+            visits = visits_of(passes, rows)
+            if float(visits @ prize) + duals[rows + index] > CERTIFY:
+                found.append((index, passes, visits, used))
+    return value, found
