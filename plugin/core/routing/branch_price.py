@@ -78,8 +78,10 @@ INTEGRAL = 1e-6
 BRANCH_PRICE_SHARE = 0.3
 BRANCH_PRICE_MAX_S = 15.0
 """Of the time left after the route bound, at most this long: the branch-and-price of the pipeline."""
-BRANCH_PRICE_MAX_ROWS = 60
-"""No branch-and-price above this many rows: its nodes would not close within a pipeline's time."""
+BRANCH_PRICE_MAX_ROWS = 40
+"""No branch-and-price above this many rows (it is meant for mid-size surveys): above, its nodes did not close
+within a pipeline's time, and its seconds are better spent by the local search (convex-50, turn-aware: V
+1759.0 s without it, 1769.8 s with it, bench/REPORT-bound-turn.md)."""
 
 Arc = tuple[int, int]
 
