@@ -14,6 +14,8 @@ import pytest
 from helpers import field_fleet, geometric, never, ragged, row_times
 from hypothesis import given, settings
 from test_route_bound import _large_path, asymmetric_instances, partition_optimum
+from uavcoverage.plugin.core.errors import SolveCancelled
+from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
 from uavcoverage.plugin.core.routing.branch_price import BASE, HOME, Branching, branch_and_price, row_arcs
 from uavcoverage.plugin.core.routing.graph import end_node, start_node
@@ -106,3 +108,21 @@ def test_the_pipeline_ends_optimal_where_the_route_bound_stops_short(monkeypatch
     assert result.status == OPTIMAL
     assert result.objective_s == pytest.approx(optimum, rel=2e-6)
     assert optimum * (1 - 2e-6) <= result.lower_bound_s <= result.objective_s
+
+
+def test_a_cancel_during_the_branch_and_price_stops_the_solve(monkeypatch):
+    _large_path(monkeypatch)
+    rng = np.random.default_rng(1)
+    instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4))
+    asked, proofs = [], []
+    real = pipeline.branch_and_price
+
+    def cancel_inside(*args, **kwargs):
+        asked.append(1)
+        proofs.append(real(*args, **kwargs))
+        return proofs[-1]
+
+    monkeypatch.setattr(pipeline, "branch_and_price", cancel_inside)
+    with pytest.raises(SolveCancelled):
+        solve_by_pipeline(instance, PipelineSettings("highs", 0.0, lambda: bool(asked)), 20.0)
+    assert [proof.closed for proof in proofs] == [False]  # it stopped (uncancelled, it closes: above)
