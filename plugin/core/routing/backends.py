@@ -72,7 +72,13 @@ ProgressHook = Callable[[float, float], None]
 
 _WATCH_INTERVAL_S = 0.1
 _OVERRUN_S = 1.0
-"""Seconds past its time limit after which a HiGHS solve is interrupted from its callbacks."""
+_READ_BACK = 0.5
+_MOST_RESERVED = 0.25
+"""HiGHS's own time limit ends before the one asked for, by _OVERRUN_S plus _READ_BACK × the time building
+the model took (at most _MOST_RESERVED of the limit), and a solve still running when the limit asked for
+ends is interrupted from its callbacks: HiGHS has been seen to overrun its limit, and the values are read
+back into the model after it, in about a third of the time building took (the strong MILP of a 60-row
+instance: 4.1 s to build, 1.4 s to read back; the 60 s pipeline ran 2.1 s over without the reserve)."""
 _TERMINATE_GRACE_S = 2.0
 _CBC_OVERRUN_S = 1.0
 """Seconds past its time limit after which a CBC run is terminated: CBC 2.10 checks ``-sec`` only
@@ -242,9 +248,13 @@ class _CancellableHighs(pulp.HiGHS):
         self.is_canceled = is_canceled
         self.on_progress = on_progress
         self.deadline = deadline
+        self.build_s = 0.0
+        """Seconds the last model took to build (part of what reading its values back will take)."""
 
     def buildSolverModel(self, lp):
+        started = time.monotonic()
         super().buildSolverModel(lp)
+        self.build_s = time.monotonic() - started
         start = [(column, float(v.varValue)) for column, v in enumerate(lp.variables())
                  if v.varValue is not None]
         if start:  # hand the values to highspy as a MIP start (PuLP 2.8–3's HiGHS has no warm start)
@@ -256,8 +266,9 @@ class _CancellableHighs(pulp.HiGHS):
         model = lp.solverModel
         model.setOptionValue("mip_allow_restart", False)   # see the module docstring
         left = max(seconds_left(self.timeLimit, self.deadline), 0.01)   # what building the model left
-        model.setOptionValue("time_limit", float(left))
-        deadline = time.monotonic() + left + _OVERRUN_S
+        reserve = min(_OVERRUN_S + _READ_BACK * self.build_s, _MOST_RESERVED * left)
+        model.setOptionValue("time_limit", float(max(left - reserve, 0.01)))
+        deadline = time.monotonic() + left
 
         def stop_if_canceled(event):  # the deadline too: HiGHS has been seen to overrun its time limit
             if self.is_canceled() or time.monotonic() > deadline:
