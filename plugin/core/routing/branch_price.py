@@ -266,10 +266,11 @@ def _plan_of(search: WalkSearch, chosen: list[Arc], trial: float) -> tuple[Tours
     if len(flown_rows) != search.rows:                    # a cycle of rows no walk from the base reaches
         return None, [(r, q) for r, q in chosen if r not in flown_rows]
     count = len(chains)
+    if count > len(search.slots) or instance.uav_count not in (None, count):
+        return None, _arcs_of(chains)                     # as many tours as chains: not that many UAVs
     flown = [[_quickest(search, chain, k) for k in range(count)] for chain in chains]
     fits = [[k for k in range(count) if _lands_by(instance, k, flown[i][k][0], trial)] for i in range(count)]
-    slot_of = None if count > len(search.slots) or (
-        instance.uav_count is not None and count != instance.uav_count) else _matching(fits)
+    slot_of = _matching(fits)
     if slot_of is None:
         return None, _arcs_of([chains[i] for i in _clashing(search, flown, fits)])
     tours: list[tuple[int, ...]] = [()] * instance.slot_count
@@ -283,7 +284,7 @@ def _clashing(search: WalkSearch, flown: list[list[tuple[float, tuple[int, ...]]
     """Chains that cannot all be flown: the module docstring's set C (as indices of ``flown``)."""
     count, instance = len(flown), search.instance
     delays = np.asarray(instance.setup_delays[:count], dtype=float)
-    if count <= len(search.slots) and len(set(search.leader[:count])) == 1 and \
+    if len(set(search.leader[:count])) == 1 and \
             len(set(np.asarray(instance.batteries[:count]).tolist())) == 1 and \
             bool(np.all(np.diff(delays) >= 0)):
         longest = sorted(range(count), key=lambda i: -flown[i][0][0])
