@@ -306,7 +306,8 @@ PROVEN, POINT, UNDECIDED = "proven", "point", "undecided"
 """What :func:`generate_columns` ends with: the certificate proves P(T) empty; the master found a point of
 P(T) (over the walks priced); neither (out of rounds, or no walk to add without a proof)."""
 
-Walks = list  # of (slot index, passes, visits, units)
+Walks = list[tuple[int, tuple[int, ...], np.ndarray, int]]
+"""Walks found: (slot index, passes in flight order, visits per row, units)."""
 PriceAt = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[float, Walks]]
 """(π to price at, the master's row duals clipped to 1, all its duals) → (certificate value at π, walks of
 positive reduced cost at the master's duals)."""
@@ -423,7 +424,12 @@ class WalkSearch:
         leader = instance.same_times_as()
         times = np.asarray(instance.times, dtype=float)
         self.leader = [leader[k] for k in self.slots]
-        self.pricers = self._pricers(times, self._caps(upper))
+        self.passes: dict[int, Passes] = {}
+        """By times class (its leader slot), the costs between passes."""
+        self.grid: dict[int, tuple[float, int]] = {}
+        """By times class, δ and the DP's limit in units."""
+        self._set_grids(times, self._caps(upper))
+        self.pricers = self.pricers_with(lambda passes: passes)
         self.pool: Walks = []
         """(slot index, passes, visits per row, units) of every walk found so far."""
 
@@ -432,11 +438,8 @@ class WalkSearch:
         return [min(float(inst.batteries[k]) * (1 + TOLERANCE), trial - float(inst.setup_delays[k]))
                 * (1 + TOLERANCE) for k in self.slots]
 
-    def _pricers(self, times: np.ndarray, caps: list[float]) -> dict[int, tuple[Pricer, float]]:
-        self.passes: dict[int, Passes] = {}
-        """By times class (its leader slot), the costs between passes."""
-        self.grid: dict[int, tuple[float, int]] = {}
-        """By times class, δ and the DP's limit in units."""
+    def _set_grids(self, times: np.ndarray, caps: list[float]) -> None:
+        """Per times class that flies at ``caps``, its costs between passes and its grid."""
         for leader in set(self.leader):
             passes = Passes.of(times[leader], self.rows, self.instance.avoid_diagonals)
             biggest = max(c for c, k in zip(caps, self.leader) if k == leader)
@@ -446,7 +449,6 @@ class WalkSearch:
             if delta <= 0 or biggest / delta > MAX_GRID:
                 raise PricingStopped()
             self.passes[leader], self.grid[leader] = passes, (delta, floor(biggest / delta * (1 + _FLOOR)))
-        return self.pricers_with(lambda passes: passes)
 
     def pricers_with(self, edit: Callable[[Passes], Passes]) -> dict[int, tuple[Pricer, float]]:
         """By times class, the pricer (and its δ) of the walks over ``edit``'s costs between passes (the
