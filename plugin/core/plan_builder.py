@@ -9,12 +9,16 @@ d_k of eq. 26 exactly). UAVs are numbered 1 … m by their first take-off.
 The optimiser prices the take-off spacing exactly (eq. 26, and eq. 32 for sorties). Landings and the
 space-time conflicts are a post-step on the built routes, whose cost the plan shows:
 
-1. **Landing slots**: in the order they arrive, each UAV lands at least ``landing_interval_s`` after the one
-   before; one that arrives sooner holds at its hold point (the start of its approach, at its own altitude)
-   for the difference — a fixed wing whole turns of its turn circle, a multirotor hovering. The hold counts in
-   its flight time and its battery; where it would not fit the battery (a sortie planned to its limit) the
-   take-off waits on the ground instead. A hold or a wait delays the swap after it when a sortie follows: the
-   timeline is recomputed after each change, until none is needed.
+1. **Landing slots**: in the order they land, each UAV lands at least ``landing_interval_s`` after the one
+   before; one that arrives sooner waits for the difference: at its hold point (the start of its approach,
+   at its own altitude), a multirotor hovering and a fixed wing flying whole turns of its turn circle, the
+   rest of a turn on the ground before take-off where that holds back no other take-off (else one more
+   turn). The hold counts in its flight time and its battery; where it would not fit the battery (a sortie
+   planned to its limit) the take-off waits on the ground for all of it, or, when the UAV landing ahead took
+   off after it (a later take-off would only push that one's along), that one waits instead. A hold or a
+   wait delays the swap after it when a sortie follows: the timeline is recomputed after each change, until
+   none is needed. The routing plans for these slots (eq. 53 of :mod:`.routing.landing`): a UAV then lands
+   by the mission time it planned, unless a hold had to be rounded up to a whole turn.
 2. **Conflicts** (:mod:`.mission.separation`) left after that: the flight of the first conflict that takes
    off later takes off later by the conflict's length (and every later take-off keeps the launch interval
    after it), then the slots and the check are done again, up to :data:`MAX_ROUNDS` times.
@@ -22,7 +26,7 @@ space-time conflicts are a post-step on the built routes, whose cost the plan sh
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from math import ceil, pi
+from math import ceil, floor, pi
 
 import numpy as np
 
@@ -131,39 +135,71 @@ class PlanBuilder:
         return tuple(sorted(tasks, key=lambda task: (task.start_s, TASK_KINDS.index(task.kind), task.uav,
                                                      task.sortie)))
 
-    def hold_for(self, key: FlightKey, wait_s: float) -> float:
-        """The hold that covers ``wait_s``: a fixed wing's whole turns of its circle, else the wait itself."""
+    def turn_s(self, key: FlightKey) -> float | None:
+        """Seconds of one turn of a fixed wing's hold circle; None for a multirotor (it hovers any time)."""
         uav = self.fleet.uavs[key[0]]
-        if uav.flight.turns_on_arcs:
-            turn_s = 2 * pi * uav.flight.turn_radius_m / uav.speed_ms
-            return ceil(wait_s / turn_s - 1e-9) * turn_s
-        return wait_s
+        return 2 * pi * uav.flight.turn_radius_m / uav.speed_ms if uav.flight.turns_on_arcs else None
+
+    def hold_for(self, key: FlightKey, wait_s: float) -> float:
+        """The shortest hold that covers ``wait_s``: whole turns of a fixed wing's circle, else the wait."""
+        turn = self.turn_s(key)
+        return wait_s if turn is None else ceil(wait_s / turn - 1e-9) * turn
+
+    def hold_within(self, key: FlightKey, wait_s: float) -> float:
+        """The longest hold within ``wait_s``: whole turns of a fixed wing's circle, else the wait."""
+        turn = self.turn_s(key)
+        return wait_s if turn is None else floor(wait_s / turn + 1e-9) * turn
 
     def key_of(self, number: int, sortie: int) -> FlightKey:
         slot = next(slot for slot, n in self.numbers.items() if n == number)
         return slot, sortie
 
 
+def _delay(builder: PlanBuilder, line: Timeline, holds: dict[FlightKey, float],
+           not_before: dict[FlightKey, float], key: FlightKey, wait_s: float) -> None:
+    """Land ``key`` ``wait_s`` after it arrives: in the air as far as :meth:`PlanBuilder.hold_within` and
+    the battery allow, the rest on the ground before take-off where that holds back no other take-off; where
+    it would, whole turns over the wait when the battery allows, else all of it on the ground."""
+    battery = builder.fleet.uavs[key[0]].usable_flight_s * (1 + 1e-9)
+    hold = builder.hold_within(key, wait_s)
+    if hold < holds[key] or builder.flight_s(key) + hold > battery:
+        hold = holds[key]                               # a hold never shrinks: the landings only move later
+    ground = wait_s - hold
+    if ground > SLOT_MARGIN_S and not _ground_is_free(builder, line, key, ground):
+        turns = builder.hold_for(key, wait_s)
+        if builder.flight_s(key) + turns <= battery:
+            hold, ground = turns, 0.0
+    if ground > SLOT_MARGIN_S:
+        not_before[key] = line.takeoffs[key] + ground
+    holds[key] = hold
+
+
+def _ground_is_free(builder: PlanBuilder, line: Timeline, key: FlightKey, ground_s: float) -> bool:
+    """``key`` may take off ``ground_s`` later and keep the launch interval before the next take-off."""
+    takeoff = line.takeoffs[key]
+    later = [t for other, t in line.takeoffs.items() if other != key and t >= takeoff]
+    return not later or min(later) >= takeoff + ground_s + builder.fleet.launch_interval_s - SLOT_MARGIN_S
+
+
 def _slotted_holds(builder: PlanBuilder, line: Timeline, holds: dict[FlightKey, float],
                    not_before: dict[FlightKey, float], interval_s: float) -> bool:
-    """Raise the holds so that landings, in arrival order, are ``interval_s`` apart; where the hold would
-    not fit the battery, hold the take-off back on the ground instead. True if anything changed."""
+    """Delay the landings, in the order they land, to ``interval_s`` apart (:func:`_delay`: each lands exactly
+    in its slot). A UAV that cannot wait in the air and took off before the one landing ahead of it lands
+    first instead, that one waiting for it: its take-off would only push that one's along. Every change moves
+    one landing later. True if anything changed."""
     arrivals = {key: line.landings[key] - holds[key] for key in holds}
-    order = sorted(arrivals, key=lambda key: (arrivals[key], builder.numbers[key[0]], key[1]))
-    previous = None
-    for key in order:
-        land = arrivals[key] + holds[key]
-        if previous is not None and land < previous + interval_s - SLOT_MARGIN_S:
+    order = sorted(arrivals, key=lambda key: (line.landings[key], builder.numbers[key[0]], key[1]))
+    for ahead, key in pairwise(order):
+        land, previous = line.landings[key], line.landings[ahead]
+        if land < previous + interval_s - SLOT_MARGIN_S:
             wait = previous + interval_s - arrivals[key]
-            needed = builder.hold_for(key, wait)
-            if builder.flight_s(key) + needed > builder.fleet.uavs[key[0]].usable_flight_s * (1 + 1e-9):
-                not_before[key] = line.takeoffs[key] + wait - holds[key]
-                holds[key] = 0.0
-                return True
-            if needed > holds[key] + SLOT_MARGIN_S:
-                holds[key] = needed
-                return True
-        previous = land
+            battery = builder.fleet.uavs[key[0]].usable_flight_s * (1 + 1e-9)
+            grounded = builder.flight_s(key) + builder.hold_within(key, wait) > battery
+            if grounded and line.takeoffs[ahead] > line.takeoffs[key]:
+                _delay(builder, line, holds, not_before, ahead, land + interval_s - arrivals[ahead])
+            else:
+                _delay(builder, line, holds, not_before, key, wait)
+            return True
     return False
 
 

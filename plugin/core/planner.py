@@ -63,6 +63,7 @@ from .routing.graph import (
     start_node,
 )
 from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, RoutingInstance, RoutingResult
+from .routing.landing import landing_offsets
 from .routing.paper_model import solve_paper_model
 from .routing.pipeline import PipelineSettings, solve_by_pipeline
 from .sorties.search import SortieCosts, SortiePlan, canonical_slots, sweep_order
@@ -143,19 +144,28 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     _raise_if_canceled(progress)
     budget = Deadline(options.time_limit_s)
     progress = _Monotone(progress)
-    problem = _Problem(times, fleet, options, progress, budget)
     if fleet.single_sortie and fleet.one_kind:
+        interval = _planned_landing_interval(options, separation)
+        problem = _Problem(times, fleet, options, progress, budget, interval)
         tours, status, bound = problem.solve_paper_problem(len(rows))
         flights = {(slot, 1): tour for slot, tour in tours.items()}
         order = [(slot, 1) for slot in sorted(tours)]
     else:
-        flights, order, status, bound = problem.solve_sorties(rows)
+        flights, order, status, bound = _Problem(times, fleet, options, progress, budget).solve_sorties(rows)
     progress.report(0.95, tr("Building the plan"))
     plan, slots = build_sortie_plan(rows, base, fleet, times, flights, order, status, bound, separation)
     plan = _honest(plan, options.mip_gap)
     _self_check(plan, slots, rows, fleet, times, modelled, separation)
     progress.report(1.0, "")
     return plan
+
+
+def _planned_landing_interval(options: SolveOptions, separation: SeparationRules | None) -> float:
+    """Δ_A the routing plans for (:mod:`.routing.landing`): the landing interval of ``separation``, with the
+    strong formulation (the paper's stays eqs. 5–16, its landings spaced after it as any plan's)."""
+    if separation is None or options.formulation != "strong":
+        return 0.0
+    return separation.landing_interval_s
 
 
 def _launch_order_free(fleet: Fleet, times: np.ndarray) -> tuple[Fleet, np.ndarray]:
@@ -252,9 +262,14 @@ class _Problem:
     """The mission's full travel times and setup delays, solved on subsets of UAVs and rows."""
 
     def __init__(self, times: np.ndarray, fleet: Fleet, options: SolveOptions, progress: _Monotone,
-                 budget: Deadline):
+                 budget: Deadline, landing_interval_s: float = 0.0):
         self.times = times
+        self.landing_interval_s = landing_interval_s
+        self.offsets = landing_offsets(fleet.size, landing_interval_s) if landing_interval_s > 0 else None
+        """o_k of eq. 53, in :attr:`delays` (None: no landing slots planned)."""
         self.delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
+        if self.offsets is not None:
+            self.delays = self.delays + self.offsets
         self.batteries = np.array([uav.usable_flight_s for uav in fleet.uavs], dtype=float)
         self.fleet = fleet
         self.options = options
@@ -276,7 +291,8 @@ class _Problem:
         Tours (of ``start`` and of the result) are in the full numbering: slot k's tour at
         index k of the result, () for slots not launched or not in ``slots``.
         """
-        whole = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals)
+        whole = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals,
+                                landing_offsets=self.offsets, landing_interval_s=self.landing_interval_s)
         instance, nodes = whole.restricted(slots, positions, uav_count)
         initial = None
         if start is not None:

@@ -96,11 +96,13 @@ def test_sample_plan_numbers_match_the_geometry(paper_sample_plan):
 
 def test_schedule_follows_the_operators(sample_plan):
     """One sortie per UAV: the crew's table has each UAV's setup by operator (k − 1) mod O + 1 from
-    t_s·(ceil(k/O) − 1), then its take-off at t_s·ceil(k/O) and its landing when its route lands (eq. 7)."""
+    t_s·(ceil(k/O) − 1), then its take-off at t_s·ceil(k/O) (eq. 7), or later when it waits on the ground for
+    its landing slot, as its route says, and its landing when its route lands."""
     params, result = sample_plan
     (schedule,) = layers(result, "OUTPUT_SCHEDULE")
     (routes,) = layers(result, "OUTPUT_ROUTES")
     landings = {f["uav"]: f["land_min"] for f in routes.getFeatures()}
+    launches = {f["uav"]: f["launch_min"] for f in routes.getFeatures()}
     tasks = {(row["task"], row["uav"]): row for row in schedule.getFeatures()}
     assert sorted(kind for kind, _ in tasks) == sorted(["setup", "takeoff", "landing"] * len(landings))
     for k, land in landings.items():
@@ -109,7 +111,8 @@ def test_schedule_follows_the_operators(sample_plan):
         assert setup["operator"] == (k - 1) % params["OPERATORS"] + 1
         assert setup["start_min"] == pytest.approx(params["SETUP_TIME"] * (batch - 1))
         assert setup["end_min"] == pytest.approx(params["SETUP_TIME"] * batch)
-        assert takeoff["start_min"] == pytest.approx(params["SETUP_TIME"] * batch)
+        assert takeoff["start_min"] >= params["SETUP_TIME"] * batch - 1e-9
+        assert takeoff["start_min"] == pytest.approx(launches[k])
         assert landing["start_min"] == pytest.approx(land)
         assert takeoff["operator"] is None or str(takeoff["operator"]) == "NULL"
         assert {setup["sortie"], takeoff["sortie"], landing["sortie"]} == {1}

@@ -35,6 +35,11 @@ when even Σ L_k < F(m), or s_k > L_k, or m > R (a launched UAV flies at least o
 dominates both max(d_m + s_m, …) and the mean bound (Σ_{k≤m} d_k + F(m)) / m. Finally
 V ≥ min over the allowed m of B(m) (:func:`mission_lower_bound`), which never exceeds the
 optimum of the instance.
+
+**Landing slots.** With a landing interval Δ (:mod:`.landing`) every B(m) counts it: d_k is the take-off
+delay without the landing offset, the second condition reads Σ_k min(L_k, v − d_k − o*_k) ≥ F(m) (eq. 55)
+and the first v ≥ max_k (d_k + s_k + o_k) with the offsets handed out against d_k + s_k; both hold for any
+plan whose landings are Δ apart, and for the plans of eq. 53. With Δ = 0 they are the conditions above.
 """
 
 from math import inf, isfinite
@@ -44,6 +49,7 @@ import numpy as np
 from .budget import ROUNDING
 from .graph import BASE_NODE, pass_nodes, row_count
 from .instance import RoutingInstance
+from .landing import counted_interval, offsets_against
 
 
 def pass_links(times_k: np.ndarray, rows: int, avoid_diagonals: bool) -> np.ndarray:
@@ -111,16 +117,22 @@ def sortie_lower_bound(instance: RoutingInstance, slot: int) -> float:
 
 def count_bounds(instance: RoutingInstance) -> list[float]:
     """[B(1), …, B(M)]: the lower bound on V when exactly UAVs 1 … m launch (inf: impossible)."""
-    delays = np.asarray(instance.setup_delays, dtype=float)
+    delays = instance.takeoff_delays
     batteries = np.asarray(instance.batteries, dtype=float)
-    sorties = [sortie_lower_bound(instance, k) for k in range(instance.slot_count)]
+    sorties = np.array([sortie_lower_bound(instance, k) for k in range(instance.slot_count)])
     least = [least_flights(instance, k) for k in range(instance.slot_count)]
     rows = row_count(instance.node_count)
+    interval = counted_interval(instance.landing_interval_s)
     bounds = []
     for m in range(1, instance.slot_count + 1):
-        fluid = _water_level(delays[:m], batteries[:m], np.array(sorties[:m]),
+        d, battery, sortie = delays[:m], batteries[:m], sorties[:m]
+        if np.any(sortie > battery):
+            bounds.append(inf)
+            continue
+        level = float(np.max(d + sortie + offsets_against(d + sortie, interval)))
+        fluid = _water_level(d + offsets_against(d + battery, interval), battery, level,
                              flight_lower_bound(instance, m))
-        bounds.append(max(fluid, _row_count_level(delays[:m], batteries[:m], least[:m], rows)))
+        bounds.append(max(fluid, _row_count_level(d, battery, least[:m], rows)))
     return bounds
 
 
@@ -172,11 +184,10 @@ def _row_count_level(delays: np.ndarray, batteries: np.ndarray, least: list[np.n
     return float(best[rows])
 
 
-def _water_level(delays: np.ndarray, batteries: np.ndarray, sorties: np.ndarray, work: float) -> float:
-    """Least v with v ≥ d_k + s_k and Σ min(L_k, v − d_k) ≥ work; inf when none exists."""
-    if not isfinite(work) or np.any(sorties > batteries) or batteries.sum() < work:
+def _water_level(delays: np.ndarray, batteries: np.ndarray, level: float, work: float) -> float:
+    """Least v ≥ ``level`` with Σ min(L_k, v − d_k) ≥ work; inf when none exists."""
+    if not isfinite(work) or batteries.sum() < work:
         return inf
-    level = float(np.max(delays + sorties))
 
     def capacity(v: float) -> float:
         return float(np.minimum(batteries, v - delays).sum())

@@ -31,7 +31,8 @@ class RoutingInstance:
     times: np.ndarray
     """(M, N, N) seconds: travel time of UAV k from node i to node j, C_ij / V_ij^k."""
     setup_delays: np.ndarray
-    """(M,) seconds: d_k when UAV k is launched, t_s·ceil(k/O) (eq. 7)."""
+    """(M,) seconds: d_k when UAV k is launched, t_s·ceil(k/O) (eq. 7), plus its landing offset o_k when
+    ``landing_offsets`` are given (eq. 53): every solver times slot k's tour from here."""
     batteries: np.ndarray
     """(M,) seconds: L_k (eq. 8)."""
     avoid_diagonals: bool = True
@@ -40,6 +41,11 @@ class RoutingInstance:
     """Force m (eq. 15) to this value; None lets the model choose m ≤ M."""
     enforce_row_traversal: bool = True
     """Eq. 12; False only to show what the model does without it (Fig. 6a)."""
+    landing_offsets: np.ndarray | None = None
+    """(M,) seconds: o_k, the landing slot reserved for slot k (:mod:`.landing`, eq. 53), already in
+    ``setup_delays``; None: no landing spacing (the paper)."""
+    landing_interval_s: float = 0.0
+    """Δ_A: least time between two landings (``LANDING_INTERVAL``), which the bounds count (eq. 54)."""
 
     def __post_init__(self):
         times = np.asarray(self.times, dtype=float)
@@ -49,6 +55,8 @@ class RoutingInstance:
         slots = times.shape[0]
         if np.shape(self.setup_delays) != (slots,) or np.shape(self.batteries) != (slots,):
             raise ValueError("setup_delays and batteries need one value per UAV slot of times")
+        if self.landing_offsets is not None and np.shape(self.landing_offsets) != (slots,):
+            raise ValueError("landing_offsets need one value per UAV slot of times")
         if self.uav_count is not None and not 1 <= self.uav_count <= slots:
             raise ValueError(f"uav_count must be 1 … {slots}, got {self.uav_count}")
 
@@ -62,14 +70,28 @@ class RoutingInstance:
         """N = 2R + 1."""
         return int(np.shape(self.times)[1])
 
+    @property
+    def spaced(self) -> bool:
+        """The routing plans with landing slots: its delays hold the offsets of eq. 53, so a proof about
+        this instance's own delays (an exact optimum, a MILP bound) is not one about the spaced mission."""
+        return self.landing_offsets is not None and self.landing_interval_s > 0
+
+    @property
+    def takeoff_delays(self) -> np.ndarray:
+        """(M,) seconds: d_k itself, the setup delay without the landing offset: what the bounds use."""
+        delays = np.asarray(self.setup_delays, dtype=float)
+        return delays if self.landing_offsets is None else delays - np.asarray(self.landing_offsets)
+
     def restricted(self, slots: list[int], positions: list[int],
                    uav_count: int | None = None) -> tuple[RoutingInstance, list[int]]:
         """The instance of these UAV slots and the rows at these 1-based positions only, and the
         node of this instance behind each of its nodes (base first, then each row's start, end)."""
         nodes = [BASE_NODE] + [node for p in positions for node in (start_node(p), end_node(p))]
         times = np.asarray(self.times)[np.ix_(slots, nodes, nodes)]
+        offsets = None if self.landing_offsets is None else np.asarray(self.landing_offsets)[slots]
         return RoutingInstance(times, np.asarray(self.setup_delays)[slots], np.asarray(self.batteries)[slots],
-                               self.avoid_diagonals, uav_count, self.enforce_row_traversal), nodes
+                               self.avoid_diagonals, uav_count, self.enforce_row_traversal, offsets,
+                               self.landing_interval_s), nodes
 
     def same_times_as(self) -> list[int]:
         """For each slot, the first slot with the same travel times (UAVs of one type)."""

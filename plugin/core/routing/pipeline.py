@@ -38,6 +38,12 @@ objective of §3.2 that is V + ρ·m or V + ρ·mean(T_k), not V, so the gap on 
 (the caller decides what to call such a plan: the planner does not call it optimal). A weighted solve
 stopped by the time limit stays "time limit" even when its plan meets the bound on V: the weighted
 objective is still unproven.
+
+Landing slots (:attr:`.instance.RoutingInstance.spaced`, :mod:`.landing`): every stage plans with the
+delays that hold the landing offsets (eq. 53), but only the bounds that count the landings themselves
+(eqs. 54–55: stages 1 and 5) prove anything about the spaced mission. An exact stage's optimum (2, 4, the
+MILP's) then only makes its plan the best one and stops the search for a better one; its bound is not used,
+the branch-and-price does not run, and "optimal" is said only where the best plan meets those bounds.
 """
 from __future__ import annotations
 
@@ -138,6 +144,10 @@ class _Solve:
     """The best proven lower bound on V so far."""
     start: Tours | None = None
     """The best plan so far, in canonical order (:func:`.strong_model.canonical_tours`)."""
+    settled: bool = False
+    """With landing slots (:attr:`.instance.RoutingInstance.spaced`): an exact stage proved the best plan
+    optimal for the delays with their landing offsets (eq. 53); that is no proof for the spaced mission,
+    but no later stage can better the plan."""
 
     @property
     def milp_fits(self) -> bool:
@@ -178,6 +188,19 @@ class _Solve:
         if not result.tours or (result.lower_bound_s is not None and result.lower_bound_s >= self.lower):
             return result
         return self.result(result.tours, result.status, self.lower)
+
+    def exact(self, result: RoutingResult) -> RoutingResult | None:
+        """An exact stage's ``result`` (an optimum, or a plan and bound at the time limit), which ends the
+        solve; with landing slots its proof is about the offset delays only (eq. 53): its plan becomes the
+        best when faster, it settles the search when optimal, and the solve goes on to the bound."""
+        if not self.instance.spaced:
+            return self.with_bound(result)
+        mission = self.instance.mission_time
+        if result.tours and (self.start is None or mission(result.tours) <= mission(self.start)):
+            self.start = canonical_tours(self.instance, result.tours)
+            self.report(mission(self.start))
+        self.settled = self.settled or result.status == OPTIMAL
+        return None
 
     def fall_back(self, status: str = NO_SOLUTION) -> RoutingResult:
         """The best plan so far, "time limit" with its gap; without one, no plan and ``status``."""
@@ -237,10 +260,11 @@ def _quick_partition(run: _Solve) -> RoutingResult | None:
     quick = solve_by_partition(instance, first, settings.solver_name, run.deadline.at(seconds), seconds,
                                settings.mip_gap, settings.is_canceled, settings.on_progress)
     if quick is not None and quick.status == OPTIMAL:
-        return run.with_bound(quick)
+        return run.exact(quick)
     if quick is not None and quick.tours:
         run.candidates.append(quick.tours)
-        run.lower = max(run.lower, quick.lower_bound_s or 0.0)
+        if not instance.spaced:
+            run.lower = max(run.lower, quick.lower_bound_s or 0.0)
     return None
 
 
@@ -252,7 +276,7 @@ def _heuristic(run: _Solve) -> RoutingResult | None:
     budget = run.deadline.share(HEURISTIC_SHARE, HEURISTIC_MAX_S)
     run.candidates.append(heuristic_tours(instance, budget, settings.is_canceled, target_s=run.lower,
                                           on_plan=run.news(run.candidates), seed=settings.seed))
-    start = min((tours for tours in run.candidates if tours is not None and any(tours)),
+    start = min((tours for tours in [*run.candidates, run.start] if tours is not None and any(tours)),
                 key=instance.mission_time, default=None)
     if start is None:
         return None
@@ -292,7 +316,7 @@ def _route_bound(run: _Solve) -> RoutingResult | None:
         raise SolveCancelled()
     if settings.minmax and mission <= run.lower * (1 + max(settings.mip_gap, TOLERANCE)):
         return run.result(run.start, OPTIMAL, run.lower)
-    return None
+    return run.fall_back() if run.settled else None
 
 
 def _branch_and_price(run: _Solve) -> RoutingResult | None:
@@ -302,7 +326,8 @@ def _branch_and_price(run: _Solve) -> RoutingResult | None:
     :data:`.branch_price.BRANCH_PRICE_MAX_ROWS` rows only. Reports each better plan it finds; ends the solve
     when its tree closes (the best plan optimal within the gap)."""
     instance, settings = run.instance, run.settings
-    if not settings.minmax or run.start is None or row_count(instance.node_count) > BRANCH_PRICE_MAX_ROWS:
+    if not settings.minmax or run.start is None or instance.spaced or \
+            row_count(instance.node_count) > BRANCH_PRICE_MAX_ROWS:
         return None
     seconds = min(run.deadline.share_of_rest(BRANCH_PRICE_SHARE), BRANCH_PRICE_MAX_S)
     if seconds <= 0:
@@ -331,14 +356,14 @@ def _partition(run: _Solve) -> RoutingResult | None:
     plan, listed within :data:`.budget.PARTITION_SHARE` of the limit (at most
     :data:`.budget.PARTITION_MAX_S`) and solved in the time left. Min-max only; ends the solve
     whenever the tours could be listed (an optimum, or a plan and bound at the time limit)."""
-    if not run.settings.minmax:
+    if not run.settings.minmax or run.settled:
         return None
     settings = run.settings
     listing = run.deadline.share(PARTITION_SHARE, PARTITION_MAX_S)
     exact = solve_by_partition(run.instance, run.start, settings.solver_name, run.deadline.at(listing),
                                run.deadline.remaining(), settings.mip_gap, settings.is_canceled,
                                settings.on_progress)
-    return None if exact is None else run.with_bound(exact)
+    return None if exact is None else run.exact(exact)
 
 
 def _regions(run: _Solve) -> None:
@@ -389,11 +414,13 @@ def _strong_milp(run: _Solve) -> RoutingResult:
                                        ceiling=ceiling, start=start)
     if tours is None:
         return run.fall_back(INFEASIBLE if outcome.status == INFEASIBLE else NO_SOLUTION)
-    solved = bound_on_mission_time(outcome.bound, settings.objective, settings.rho, instance)
+    solved = None if instance.spaced else \
+        bound_on_mission_time(outcome.bound, settings.objective, settings.rho, instance)
     bound = run.lower if solved is None else max(run.lower, solved)
     if start is not None and settings.minmax and instance.mission_time(start) < instance.mission_time(tours):
         tours = start
-    return run.result(tours, outcome.status, bound)
+    status = TIME_LIMIT if instance.spaced and outcome.status == OPTIMAL else outcome.status
+    return run.result(tours, status, bound)
 
 
 _OPENING: tuple[Callable[[_Solve], RoutingResult | None], ...] = (
