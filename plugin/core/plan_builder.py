@@ -207,13 +207,14 @@ def _slotted(builder: PlanBuilder, holds: dict[FlightKey, float], not_before: di
              interval_s: float) -> Timeline:
     """The timeline once every landing has its slot (holds only grow, or a take-off is held back; either
     may delay a later sortie: each change is followed by a new timeline)."""
-    for _ in range(max(MAX_ROUNDS, ROUNDS_PER_FLIGHT * len(holds))):
+    rounds = max(MAX_ROUNDS, ROUNDS_PER_FLIGHT * len(holds))
+    for _ in range(rounds):
         line = builder.timeline(holds, not_before)
         if not _slotted_holds(builder, line, holds, not_before, interval_s):
             return line
     raise PlanningError(tr("The landings could not be spaced {interval:g} s apart within {rounds} "
                            "re-timings: lower LANDING_INTERVAL.").format(
-        interval=interval_s, rounds=MAX_ROUNDS), "LANDING_INTERVAL")
+        interval=interval_s, rounds=rounds), "LANDING_INTERVAL")
 
 
 def spaced_routes(builder: PlanBuilder,

@@ -13,10 +13,15 @@ from helpers import rectangle
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_flight_model import FW_BASE, FW_MODEL, FW_ROWS, FW_SPEED
-from uavcoverage.plugin.core.mission.fleet import Fleet
+from test_separation import MULTI
+from uavcoverage.plugin.core.flight.legs import flight_times
+from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 from uavcoverage.plugin.core.mission.separation import SeparationRules
+from uavcoverage.plugin.core.plan_builder import PlanBuilder, spaced_routes
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
+from uavcoverage.plugin.core.routing.budget import Deadline
 from uavcoverage.plugin.core.routing.graph import path_time
 from uavcoverage.plugin.core.routing.held_karp import tour_table
 from uavcoverage.plugin.core.routing.instance import OPTIMAL, RoutingInstance
@@ -173,3 +178,36 @@ def test_a_wait_shorter_than_a_turn_is_spent_on_the_ground_and_lands_exactly_in_
     unspaced = [route.flown.times[-1] - route.flown.times[0] + fleet.setup_delay(k + 1)
                 for k, route in enumerate(sorted(plan.routes, key=lambda route: route.launch_order))]
     assert plan.mission_time_s == pytest.approx(spaced_mission(unspaced, 20.0), abs=1e-6)
+
+
+def test_a_uav_that_cannot_wait_aloft_lands_before_the_one_ahead_that_took_off_after_it():
+    # A takes off first and flies four rows to its battery's end; B, a launch interval (60 s) later, flies one
+    # row and arrives 54 s before A. A cannot hold, and a later take-off of A would push B's along (the launch
+    # interval): A lands as it arrives, B waits in the air to land 60 s after it
+    rows = tuple(rectangle(4, 600.0, 100.0))
+    base = (-100.0, -100.0)
+    times = flight_times(base, rows, Fleet.uniform(2, 10.0, 3600.0, 2, 0.0, MULTI))
+    tours = {(0, 1): (0, 1, 2, 4, 3, 5, 6, 0), (1, 1): (0, 8, 7, 0)}
+    flight_a, flight_b = path_time(times[0], tours[(0, 1)]), path_time(times[1], tours[(1, 1)])
+    assert 0.0 < flight_a - (60.0 + flight_b) < 60.0
+    uavs = (Uav("A", 10.0, flight_a / 0.8, MULTI, 0.2), Uav("B", 10.0, 3600.0, MULTI, 0.2))
+    fleet = Fleet(uavs, 2, 0.0, 60.0)
+    builder = PlanBuilder(rows, base, fleet, times, tours, [(0, 1), (1, 1)])
+    routes, _, _ = spaced_routes(builder, SeparationRules(landing_interval_s=60.0, resolve=False))
+    a, b = sorted(routes, key=lambda route: route.launch_order)
+    assert (a.launch_s, a.hold_s) == (0.0, 0.0) and a.land_s == pytest.approx(flight_a)
+    assert b.launch_s == pytest.approx(60.0) and b.land_s == pytest.approx(flight_a + 60.0)
+    assert b.hold_s == pytest.approx(flight_a + 60.0 - (60.0 + flight_b))
+
+
+def test_a_solver_s_own_bound_on_the_offset_delays_is_never_shown_above_the_bound_of_the_solve():
+    heard: list[tuple[float, float]] = []
+    settings = PipelineSettings("highs", 0.0, lambda: False, on_progress=lambda *pair: heard.append(pair))
+    offsets = offset_instance(two_rows(100.0), [0.0, 0.0], [1e5, 1e5], 60.0, avoid_diagonals=False)
+    for instance, shown in ((offsets, 150.0), (RoutingInstance(two_rows(100.0), np.zeros(2), np.full(2, 1e5)),
+                                                170.0)):
+        run = pipeline._Solve(instance, settings, Deadline(1.0), None, [], lower=150.0)
+        hook = run.solver_progress
+        assert hook is not None
+        hook(200.0, 170.0)                       # a MILP's (best, bound) report
+        assert heard[-1] == (200.0, shown)

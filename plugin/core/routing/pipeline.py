@@ -154,6 +154,18 @@ class _Solve:
         """The strong model of this instance is small enough to be built and solved."""
         return leg_count(self.instance) <= self.settings.max_legs
 
+    @property
+    def solver_progress(self) -> ProgressHook | None:
+        """The hook for the MILP solvers' own (best, bound) reports: ``on_progress`` itself, or with landing
+        slots one that reports the bound of the solve instead of theirs (about the offset delays only)."""
+        hook = self.settings.on_progress
+        if hook is None or not self.instance.spaced:
+            return hook
+
+        def hear(best: float, bound: float) -> None:
+            hook(best, min(bound, self.lower))
+        return hear
+
     def report(self, mission: float) -> None:
         """Tell ``on_progress`` of a plan with this mission time, and of the bound."""
         if self.settings.on_progress is not None:
@@ -220,10 +232,10 @@ def solve_by_pipeline(instance: RoutingInstance, settings: PipelineSettings, tim
     only when the solver proves it and no plan is known.
     """
     deadline = Deadline(time_limit_s)
-    solver = make_solver(settings.solver_name, time_limit_s, settings.mip_gap, settings.is_canceled,
-                         settings.on_progress, deadline=Deadline.at(time_limit_s))  # checks the inputs
     feasible = initial_tours is not None and _feasible(instance, initial_tours)
-    run = _Solve(instance, settings, deadline, solver, [initial_tours] if feasible else [])
+    run = _Solve(instance, settings, deadline, None, [initial_tours] if feasible else [])
+    run.solver = make_solver(settings.solver_name, time_limit_s, settings.mip_gap, settings.is_canceled,
+                             run.solver_progress, deadline=Deadline.at(time_limit_s))  # checks the inputs
     for stage in _OPENING:
         answer = stage(run)
         if answer is not None:
@@ -258,7 +270,7 @@ def _quick_partition(run: _Solve) -> RoutingResult | None:
     first = canonical_tours(instance, first)
     run.report(instance.mission_time(first))
     quick = solve_by_partition(instance, first, settings.solver_name, run.deadline.at(seconds), seconds,
-                               settings.mip_gap, settings.is_canceled, settings.on_progress)
+                               settings.mip_gap, settings.is_canceled, run.solver_progress)
     if quick is not None and quick.status == OPTIMAL:
         return run.exact(quick)
     if quick is not None and quick.tours:
@@ -362,7 +374,7 @@ def _partition(run: _Solve) -> RoutingResult | None:
     listing = run.deadline.share(PARTITION_SHARE, PARTITION_MAX_S)
     exact = solve_by_partition(run.instance, run.start, settings.solver_name, run.deadline.at(listing),
                                run.deadline.remaining(), settings.mip_gap, settings.is_canceled,
-                               settings.on_progress)
+                               run.solver_progress)
     return None if exact is None else run.exact(exact)
 
 
