@@ -19,9 +19,11 @@ space-time conflicts are a post-step on the built routes, whose cost the plan sh
    wait delays the swap after it when a sortie follows: the timeline is recomputed after each change, until
    none is needed. The routing plans for these slots (eq. 53 of :mod:`.routing.landing`): a UAV then lands
    by the mission time it planned, unless a hold had to be rounded up to a whole turn.
-2. **Conflicts** (:mod:`.mission.separation`) left after that: the flight of the first conflict that takes
-   off later takes off later by the conflict's length (and every later take-off keeps the launch interval
-   after it), then the slots and the check are done again, up to :data:`MAX_ROUNDS` times.
+2. **Conflicts** (:mod:`.mission.separation`) left after that: in time order, for each conflict whose two
+   flights no earlier conflict of the round touched, the flight that takes off later takes off later by the
+   conflict's length, or by twice the delay it had when the same two flights met in an earlier round (and
+   every later take-off keeps the launch interval after it); then the slots and the check are done again, up
+   to :data:`MAX_ROUNDS` times (or :data:`ROUNDS_PER_FLIGHT` per flight).
 """
 from __future__ import annotations
 
@@ -229,17 +231,23 @@ def spaced_routes(builder: PlanBuilder,
     if rules is None:
         return unspaced, Spacing(start, None), line
     rounds = max(MAX_ROUNDS, ROUNDS_PER_FLIGHT * len(builder.order))
+    delays: dict[tuple, float] = {}          # by pair of flights, the last delay a conflict of theirs gave
     for _ in range(rounds):
         line = _slotted(builder, holds, not_before, rules.landing_interval_s)
         routes = builder.routes(line, holds)
         report = separation_report(routes, rules.separation_m, rules.altitude_step_m)
         if report.safe or not rules.resolve:
             break
-        conflict = report.conflicts[0]
-        later = max((builder.key_of(conflict.uav_a, conflict.sortie_a),
-                     builder.key_of(conflict.uav_b, conflict.sortie_b)),
-                    key=lambda key: (line.takeoffs[key], builder.numbers[key[0]]))
-        not_before[later] = line.takeoffs[later] + max(conflict.end_s - conflict.start_s, 1.0)
+        touched: set[FlightKey] = set()
+        for conflict in report.conflicts:         # in time order: the first of each pair of flights
+            pair = tuple(sorted((builder.key_of(conflict.uav_a, conflict.sortie_a),
+                                 builder.key_of(conflict.uav_b, conflict.sortie_b))))
+            if touched.intersection(pair):
+                continue
+            later = max(pair, key=lambda key: (line.takeoffs[key], builder.numbers[key[0]]))
+            delays[pair] = max(conflict.end_s - conflict.start_s, 1.0, 2 * delays.get(pair, 0.0))
+            not_before[later] = line.takeoffs[later] + delays[pair]
+            touched.update(pair)
         holds = dict.fromkeys(builder.order, 0.0)
     else:
         raise PlanningError(tr("The UAVs could not be kept {distance:g} m apart within {rounds} re-timings: "
