@@ -4,7 +4,7 @@ of the spaced mission, and the plan built lands every UAV in its slot by the mis
 all re-checked here from the tours and routes themselves."""
 from __future__ import annotations
 
-from itertools import pairwise, product
+from itertools import pairwise
 from math import inf, pi
 
 import numpy as np
@@ -13,6 +13,7 @@ from helpers import rectangle
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_flight_model import FW_BASE, FW_MODEL, FW_ROWS, FW_SPEED
+from test_route_bound import partition_optimum
 from test_separation import MULTI
 from uavcoverage.plugin.core.flight.legs import flight_times
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
@@ -23,7 +24,6 @@ from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
 from uavcoverage.plugin.core.routing.budget import Deadline
 from uavcoverage.plugin.core.routing.graph import path_time
-from uavcoverage.plugin.core.routing.held_karp import tour_table
 from uavcoverage.plugin.core.routing.instance import OPTIMAL, RoutingInstance
 from uavcoverage.plugin.core.routing.landing import landing_offsets, offsets_against
 from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
@@ -43,20 +43,9 @@ def spaced_optimum(times: np.ndarray, delays: np.ndarray, batteries: np.ndarray,
                    avoid_diagonals: bool) -> float:
     """Brute force: the least :func:`spaced_mission` over every split of the rows among slots launched in
     order, each slot flying its rows in their quickest order within its battery; inf if none fits."""
-    slots, rows = len(delays), (times.shape[1] - 1) // 2
-    flights = []
-    for k in range(slots):
-        table = tour_table(times[k], rows, avoid_diagonals, float(batteries[k]))
-        flights.append(dict(zip(table.masks.tolist(), table.flights.tolist())))
-    best = inf
-    for owner in product(range(slots), repeat=rows):
-        used = sorted(set(owner))
-        if used != list(range(len(used))):
-            continue
-        masks = [sum(1 << r for r in range(rows) if owner[r] == k) for k in used]
-        arrivals = [delays[k] + flights[k].get(mask, inf) for k, mask in zip(used, masks)]
-        best = min(best, spaced_mission(arrivals, interval_s))
-    return best
+    instance = RoutingInstance(np.asarray(times, dtype=float), np.asarray(delays, dtype=float),
+                               np.asarray(batteries, dtype=float), avoid_diagonals)
+    return partition_optimum(instance, lambda landings: spaced_mission(landings, interval_s))
 
 
 def offset_instance(times, delays, batteries, interval_s, avoid_diagonals=True) -> RoutingInstance:

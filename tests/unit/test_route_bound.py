@@ -7,6 +7,7 @@ launch order and forced count of eqs. 5–16: no code shared with route_bound's 
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from itertools import product
 from math import inf
 
@@ -28,8 +29,9 @@ from uavcoverage.plugin.core.routing.route_bound import route_bound_details, rou
 SLACK = 1e-9
 
 
-def partition_optimum(instance: RoutingInstance) -> float:
-    """min over every split of the rows among the slots (launched in order) of max_k T_k; inf if none fits."""
+def partition_optimum(instance: RoutingInstance, mission: Callable[[list[float]], float] = max) -> float:
+    """min over every split of the rows among the slots (launched in order), each slot flying its rows in
+    their quickest order, of ``mission`` of the landings T_k (max_k T_k: eq. 5); inf if none fits."""
     rows, slots = (instance.node_count - 1) // 2, instance.slot_count
     flights = []
     for k in range(slots):
@@ -44,8 +46,8 @@ def partition_optimum(instance: RoutingInstance) -> float:
         if instance.uav_count is not None and len(used) != instance.uav_count:
             continue
         masks = [sum(1 << r for r in range(rows) if owner[r] == k) for k in used]
-        worst = max(instance.setup_delays[k] + flights[k].get(mask, inf) for k, mask in zip(used, masks))
-        best = min(best, worst)
+        best = min(best, mission([instance.setup_delays[k] + flights[k].get(mask, inf)
+                                  for k, mask in zip(used, masks)]))
     return best
 
 
