@@ -304,7 +304,8 @@ def _route_bound(run: _Solve) -> RoutingResult | None:
     """The route LP bound of :mod:`.route_bound`, searched up to the best plan's V, for
     :data:`.route_bound.ROUTE_BOUND_SHARE` of the time left (at most :data:`.route_bound.ROUTE_BOUND_MAX_S`):
     after the first plans, so it never delays them. Raises the bound of the solve (never lowers it) and
-    ends the solve (min-max) when the best plan meets it within the gap."""
+    ends the solve (min-max) when the best plan meets it within the gap, or, with landing slots, when an
+    exact stage has settled the plan (:attr:`_Solve.settled`: nothing later would better it)."""
     if run.start is None:
         return None
     instance, settings = run.instance, run.settings
