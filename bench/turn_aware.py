@@ -21,6 +21,10 @@ clock and no random numbers.
   the setups make each later launch cost time and the batteries make few UAVs too few, so the best plan
   launches most of the seven (the report says how many). Unlike planmission's default (full separation
   layers) every UAV flies at 120 m, so the seven are interchangeable.
+- **survey-40x7-slots**: survey-40x7 with planmission's default spacing, take-offs and landings 30 s apart
+  (``LAUNCH_INTERVAL``, ``LANDING_INTERVAL``) as the planner hands them to the routing: eq. 26's delays
+  plus the landing offsets k·30 s of eq. 53 (routing/landing.py). Its V is the routing's (offset delays),
+  its bound the spaced mission's (eqs. 54–55).
 """
 from __future__ import annotations
 
@@ -42,6 +46,7 @@ from uavcoverage.plugin.core.geometry.rows import Row
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
 from uavcoverage.plugin.core.routing.instance import RoutingInstance
+from uavcoverage.plugin.core.routing.landing import landing_offsets
 from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
 
 INSTANCES = REPO / "bench" / "instances"
@@ -57,6 +62,8 @@ SURVEY_CAMERA = Camera(sensor_width_mm=6.17, focal_length_mm=23.0)
 SURVEY_ALTITUDE_M, SURVEY_OVERLAP = 120.0, 0.30
 SURVEY_UAVS, SURVEY_SPEED_MS, SURVEY_BATTERY_S, SURVEY_RESERVE = 7, 15.0, 30 * 60.0, 0.20
 SURVEY_OPERATORS, SURVEY_SETUP_S = 1, 2 * 60.0
+SLOTTED = "survey-40x7-slots"
+SLOT_INTERVAL_S = 30.0
 
 
 @dataclass(frozen=True)
@@ -99,10 +106,25 @@ def survey() -> TurnAware:
     return costed(SURVEY, tuple(rows), FIELD_BASE, fleet)
 
 
+def slotted_survey() -> TurnAware:
+    """survey-40x7-slots (module docstring): its batteries fit (factor 1), as survey-40x7's do."""
+    plain = survey()
+    fleet = Fleet.uniform(SURVEY_UAVS, SURVEY_SPEED_MS, SURVEY_BATTERY_S, SURVEY_OPERATORS, SURVEY_SETUP_S,
+                          flight=FLIGHT["realistic"](SURVEY_SPEED_MS), reserve_fraction=SURVEY_RESERVE,
+                          launch_interval_s=SLOT_INTERVAL_S)
+    delays = np.array([fleet.setup_delay(k) for k in range(1, fleet.size + 1)], dtype=float)
+    offsets = landing_offsets(fleet.size, SLOT_INTERVAL_S)
+    instance = RoutingInstance(plain.instance.times, delays + offsets, plain.instance.batteries,
+                               landing_offsets=offsets, landing_interval_s=SLOT_INTERVAL_S)
+    return TurnAware(SLOTTED, plain.rows, plain.base, fleet, instance, plain.battery_factor)
+
+
 def instances(names: list[str] | None = None) -> list[TurnAware]:
-    """The turn-aware instances (all, survey-40x7 first, then by rows; or those named, in that order)."""
-    wanted = names or [SURVEY, *RECOSTED]
-    return [survey() if name == SURVEY else recosted(name) for name in wanted]
+    """The turn-aware instances (all, survey-40x7 and its slotted twin first, then by rows; or those named,
+    in that order)."""
+    wanted = names or [SURVEY, SLOTTED, *RECOSTED]
+    makers = {SURVEY: survey, SLOTTED: slotted_survey}
+    return [makers[name]() if name in makers else recosted(name) for name in wanted]
 
 
 def main() -> None:
