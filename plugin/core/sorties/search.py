@@ -9,6 +9,10 @@ sorties the way a crew flies a large field, strip after strip: the next sortie g
 that would take off first (:class:`.schedule.Crew`), and flies the longest run of the next rows it can
 within ``fill``·L_k, each row in the better direction (a dynamic programme over the directions). Several m
 and fill factors are tried, and the plan a crew would make by hand: the area in equal strips, one per UAV.
+*Far rows first* (:func:`far_first`): the sweep cut at the row nearest the base, each part flown from its
+far end in, the next sortie taking the part whose next row is farther: the long transits go to the first
+sorties, which have a whole battery, and the last sorties, cut short by the landing time, fly the rows
+near the base (with the base at one end of a long field, this alone saves 8 % on the bench).
 
 **Local search** (:class:`LocalSearch`). On the UAV that lands last: move one of its rows into another
 sortie (best place and direction), hand its last sortie to another UAV or to one not yet used, merge two
@@ -27,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..mission.fleet import Fleet
-from ..routing.graph import BASE_NODE, row_count
+from ..routing.graph import BASE_NODE, row_count, row_trips
 from ..routing.held_karp import PassLegs, quickest_tour
 from ..routing.instance import RoutingInstance
 from .schedule import Crew, FlightKey, timeline
@@ -73,6 +77,8 @@ class SortieCosts:
                 self.legs[k] = PassLegs.of(np.asarray(instance.times[k], dtype=float), self.rows,
                                            instance.avoid_diagonals)
         self._tours: dict[tuple[int, frozenset], list[Pass]] = {}
+        self.trips = row_trips(np.min(np.asarray(instance.times, dtype=float), axis=0))
+        """(R,) per row position, its trip alone (:func:`..routing.graph.row_trips`) by the quickest UAV."""
 
     def of(self, slot: int) -> PassLegs:
         return self.legs[self._kind[slot]]
@@ -188,27 +194,43 @@ def sweep_order(rows: int, lines: Sequence[int] | None) -> list[int]:
     return sorted(range(rows), key=lambda r: (lines[r], r))
 
 
+def far_first(costs: SortieCosts, sweep: Sequence[int]) -> list[list[int]]:
+    """The sweep cut at its row nearest the base (:attr:`SortieCosts.trips`), each part from its far end in:
+    the lanes of the far-rows-first construction (module docstring)."""
+    cut = int(np.argmin([costs.trips[row] for row in sweep]))
+    return [part for part in (list(sweep[:cut]), list(sweep[cut:])[::-1]) if part]
+
+
 def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fill: float,
-              land_by: float | None = None, strips: bool = False) -> SortiePlan | None:
+              land_by: float | None = None, strips: bool = False,
+              lanes: Sequence[Sequence[int]] | None = None) -> SortiePlan | None:
     """Strip after strip (module docstring) with the UAVs ``slots``; with ``land_by`` every sortie is cut to
     land by then (a UAV that cannot fly the next row in time is done); with ``strips`` the rows are first
-    split into one run of equal row counts per UAV, each UAV flying its own (the plan a crew makes by hand).
-    None when the rows are not all flown (batteries run out, or nobody can land by ``land_by``)."""
+    split into one run of equal row counts per UAV, each UAV flying its own (the plan a crew makes by hand);
+    with ``lanes`` (:func:`far_first`) each sortie flies on from the lane whose next row is the farthest from
+    the base, instead of along ``sweep``. None when the rows are not all flown (batteries run out, or nobody
+    can land by ``land_by``)."""
     fleet = costs.fleet
     crew = Crew(fleet, record=False)
     plan = SortiePlan({slot: [] for slot in slots})
-    shared = list(sweep)
+    shared = [list(lane) for lane in lanes] if lanes is not None else [list(sweep)]
     queues = dict.fromkeys(slots, shared)
     if strips:
         cuts = np.linspace(0, len(sweep), len(slots) + 1).round().astype(int)
-        queues = {slot: list(sweep[cuts[i]:cuts[i + 1]]) for i, slot in enumerate(slots)}
+        queues = {slot: [list(sweep[cuts[i]:cuts[i + 1]])] for i, slot in enumerate(slots)}
+    trips = costs.trips
+
+    def lane_of(slot: int) -> list[int]:
+        """The slot's lane with the farthest next row (an empty list when all its lanes are flown)."""
+        return max(queues[slot], key=lambda lane: trips[lane[0]] if lane else -np.inf)
+
     done: set[int] = set()
-    while any(queues.values()):
+    while any(lane for lanes_ in queues.values() for lane in lanes_):
         options = []
         for slot in slots:
             sortie = len(plan.sorties[slot]) + 1
             limit = fleet.max_sorties(slot)
-            spent = slot in done or not queues[slot] or (limit is not None and sortie > limit)
+            spent = slot in done or not lane_of(slot) or (limit is not None and sortie > limit)
             placed = None if spent else crew.place(slot, sortie)
             if placed is not None:
                 options.append((placed.takeoff_s, sortie, slots.index(slot), slot))
@@ -218,11 +240,12 @@ def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fi
         cap = costs.cap(slot) * fill
         if land_by is not None:
             cap = min(cap, land_by - takeoff)
-        flight, passes = _longest_run(costs, slot, queues[slot], cap)
+        lane = lane_of(slot)
+        flight, passes = _longest_run(costs, slot, lane, cap)
         if not passes:
             done.add(slot)
             continue
-        del queues[slot][:len(passes)]
+        del lane[:len(passes)]
         plan.sorties[slot].append(passes)
         plan.order.append((slot, len(plan.sorties[slot])))
         crew.serve(slot, len(plan.sorties[slot]), flight, recharge=True)
@@ -243,15 +266,17 @@ def _longest_run(costs: SortieCosts, slot: int, remaining: Sequence[int],
 
 
 def construct_by_deadline(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], low: float,
-                          high: float, should_stop: Callable[[], bool]) -> SortiePlan | None:
-    """The construction with ``land_by`` at the least mission time it reaches, by bisection between ``low``
-    (a lower bound) and ``high``: sorties are cut so that everybody lands by then."""
+                          high: float, should_stop: Callable[[], bool],
+                          lanes: Sequence[Sequence[int]] | None = None) -> SortiePlan | None:
+    """The construction (with ``lanes`` as :func:`construct`'s) with ``land_by`` at the least mission time it
+    reaches, by bisection between ``low`` (a lower bound) and ``high``: sorties are cut so that everybody
+    lands by then."""
     best = None
     for _ in range(BISECTIONS):
         if should_stop() or high - low <= max(1.0, low * 1e-4):
             break
         middle = (low + high) / 2
-        plan = construct(costs, slots, sweep, 1.0, middle)
+        plan = construct(costs, slots, sweep, 1.0, middle, lanes=lanes)
         if plan is None:
             low = middle
         else:

@@ -2,9 +2,9 @@
 
 1. The bound of eqs. 36–39 (:mod:`.bound`); no (m, S) allowed: infeasible. After the constructions, when
    the best is not proven, the LP work bound of :mod:`.work_bound` (eqs. 50–51) raises it.
-2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, and the
-   given seed plans (the single-sortie plan of :mod:`..routing.pipeline`, when one exists); the best few
-   go on.
+2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, along the
+   sweep and far rows first (:func:`.search.far_first`), and the given seed plans (the single-sortie plan
+   of :mod:`..routing.pipeline`, when one exists); the best few go on.
 3. The local search (:class:`.search.LocalSearch`) on each in turn, then ruin and recreate kicks
    (:mod:`.perturb`) from the best, until the limit's share or a plan meets the bound within the gap.
 4. For small jobs (:data:`.exact.MAX_EXACT_ROWS` rows, one kind of UAV) the exact search of :mod:`.exact`
@@ -33,6 +33,7 @@ from .search import (
     canonical_slots,
     construct,
     construct_by_deadline,
+    far_first,
 )
 from .work_bound import sortie_work_bound
 
@@ -105,23 +106,26 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
 
 def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan], low: float, end: float,
             should_stop: Callable[[], bool]) -> list[SortiePlan]:
-    """The feasible seeds and the constructions for every m, the whole fleet first — each fill, cut to land
-    by the least mission time reached (bisection from the bound ``low``), and equal strips — best first;
-    no new m is begun after ``end`` once there is a plan."""
+    """The feasible seeds and the constructions for every m, the whole fleet first — along the sweep and far
+    rows first, each fill and cut to land by the least mission time reached (bisection from the bound
+    ``low``), and equal strips — best first; no new m is begun after ``end`` once there is a plan."""
     slots = canonical_slots(costs.fleet)
     starts = [plan for plan in seeds if costs.feasible(plan)]
     stop = lambda: should_stop() or time.monotonic() > end  # noqa: E731
+    arrangements = (None, far_first(costs, sweep))
     for m in range(costs.fleet.size, 0, -1):
         if starts and time.monotonic() > end:
             break
-        made = [plan for plan in (construct(costs, slots[:m], sweep, fill) for fill in FILLS) if plan]
+        for lanes in arrangements:
+            made = [plan for plan in (construct(costs, slots[:m], sweep, fill, lanes=lanes) for fill in FILLS)
+                    if plan]
+            if should_stop():
+                raise SolveCancelled()
+            if made:
+                high = min(costs.key(plan)[0] for plan in made)
+                timed = construct_by_deadline(costs, slots[:m], sweep, low, high, stop, lanes)
+                starts += made + ([timed] if timed is not None else [])
         strips = construct(costs, slots[:m], sweep, 1.0, strips=True)
-        if should_stop():
-            raise SolveCancelled()
-        if made:
-            high = min(costs.key(plan)[0] for plan in made)
-            timed = construct_by_deadline(costs, slots[:m], sweep, low, high, stop)
-            starts += made + ([timed] if timed is not None else [])
         starts += [strips] if strips is not None else []
     return sorted(starts, key=costs.key)
 
