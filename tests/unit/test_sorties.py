@@ -20,7 +20,13 @@ from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.sorties.bound import sorties_lower_bound
 from uavcoverage.plugin.core.sorties.exact import exact_plan
 from uavcoverage.plugin.core.sorties.schedule import timeline
-from uavcoverage.plugin.core.sorties.search import SortieCosts, canonical_slots, construct
+from uavcoverage.plugin.core.sorties.search import (
+    SortieCosts,
+    canonical_slots,
+    construct,
+    construct_by_deadline,
+    far_first,
+)
 from uavcoverage.plugin.core.sorties.work_bound import sortie_work_bound
 
 MINUTE = 60.0
@@ -167,6 +173,42 @@ def test_the_crew_check_finds_an_operator_at_two_tasks_and_a_swap_before_the_lan
     check_crew(replace(plan, tasks=tuple(early if task is swap else task for task in plan.tasks)), fleet,
                said.append)
     assert any("before it has landed" in text for text in said)
+
+
+def test_far_rows_first_lanes_start_at_the_far_ends_and_hold_every_row_once():
+    rows = rectangle(21, 300.0, 40.0)
+    fleet = Fleet.uniform(2, 12.0, 20 * MINUTE, 1, 3 * MINUTE, batteries=2)
+    for base, fronts in (((150.0, 430.0), {0, 20}), ((150.0, -30.0), {20}), ((150.0, 900.0), {0})):
+        costs = SortieCosts(geometric(rows, base, fleet)[1], fleet)
+        lanes = far_first(costs, list(range(21)))
+        assert {lane[0] for lane in lanes} == fronts
+        assert sorted(row for lane in lanes for row in lane) == list(range(21))
+        for lane in lanes:                      # each lane from its far end in towards the base
+            assert np.all(np.diff(costs.trips[lane]) <= 1e-9)
+
+
+def test_far_rows_first_lands_a_long_field_sooner_than_the_sweep():
+    """The base 30 m off one end of a 2.4 km field, two batteries per UAV: along the sweep the first sorties
+    fly the near rows on whole batteries and the far rows are left to the second sorties, cut short by the
+    landing time; far rows first, the long transits fly on the whole batteries."""
+    rows, base = rectangle(60, 300.0, 40.0), (150.0, -30.0)
+    fleet = Fleet.uniform(4, 12.0, 10 * MINUTE, 2, 3 * MINUTE, batteries=2, swap_time_s=2 * MINUTE)
+    instance = geometric(rows, base, fleet)[1]
+    instance = replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
+    costs, sweep, slots = SortieCosts(instance, fleet), list(range(60)), canonical_slots(fleet)
+    low = sorties_lower_bound(instance, fleet)
+    landed = []
+    for lanes in (None, far_first(costs, sweep)):
+        high = min(costs.key(plan)[0] for plan in (construct(costs, slots, sweep, f, lanes=lanes)
+                                                    for f in (1.0, 0.9, 0.8)) if plan)
+        plan = construct_by_deadline(costs, slots, sweep, low, high, lambda: False, lanes)
+        assert plan is not None and costs.feasible(plan)
+        assert sorted(row for sorties in plan.sorties.values() for s in sorties for row, _ in s) == sweep
+        landed.append(costs.key(plan)[0])
+    takeoffs = timeline(fleet, costs.flights(plan), plan.order).takeoffs
+    first = min(plan.order, key=takeoffs.__getitem__)
+    assert 59 in {row for row, _ in plan.sorties[first[0]][first[1] - 1]}       # the farthest row flies first
+    assert landed[1] < 0.9 * landed[0]
 
 
 # --- the paper's problem, and the launch order ------------------------------------------------------------

@@ -195,10 +195,15 @@ def sweep_order(rows: int, lines: Sequence[int] | None) -> list[int]:
 
 
 def far_first(costs: SortieCosts, sweep: Sequence[int]) -> list[list[int]]:
-    """The sweep cut at its row nearest the base (:attr:`SortieCosts.trips`), each part from its far end in:
-    the lanes of the far-rows-first construction (module docstring)."""
+    """The sweep cut at its row nearest the base (:attr:`SortieCosts.trips`), that row the last of the longer
+    part, each part from its far end in: the lanes of the far-rows-first construction (module docstring)."""
     cut = int(np.argmin([costs.trips[row] for row in sweep]))
-    return [part for part in (list(sweep[:cut]), list(sweep[cut:])[::-1]) if part]
+    before, after = list(sweep[:cut]), list(sweep[cut + 1:])
+    if len(before) > len(after):
+        before.append(sweep[cut])
+    else:
+        after.insert(0, sweep[cut])
+    return [part for part in (before, after[::-1]) if part]
 
 
 def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fill: float,
