@@ -5,6 +5,7 @@ import json
 import sqlite3
 import zipfile
 
+import pytest
 from cli_helpers import PAPER_CAMERA, PLUGIN, installed
 
 
@@ -49,6 +50,29 @@ def test_plan_mission_run_writes_geopackages_and_valid_json(qgis_process, sample
     # the default flight model: each row lead_in, row_start, row_end, lead_out; each UAV base, climb,
     # approach, base
     assert gpkg_count(outputs["OUTPUT_WAYPOINTS"], "output_waypoints") == 9 * 4 + 4 * result["UAVS_USED"]
+
+
+def test_the_text_results_of_a_plan_of_sorties_print_every_number(qgis_process, tmp_path):
+    """Without --json, qgis_process prints each result as NAME:<tab>value; a numpy number was printed empty
+    (GAP and LOWER_BOUND of a plan of sorties whose bound is the LP work bound's: 41 rows 1.5 km from the
+    base, as tests/unit/test_sorties.py's far rows)."""
+    field = tmp_path / "field.geojson"
+    corners = [[500000, 7400000], [500400, 7400000], [500400, 7401600], [500000, 7401600], [500000, 7400000]]
+    utm_23s = {"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32723"}}
+    field.write_text(json.dumps({"type": "FeatureCollection", "crs": utm_23s,
+                                 "features": [{"type": "Feature", "properties": {},
+                                               "geometry": {"type": "Polygon", "coordinates": [corners]}}]}))
+    outputs = [f"--{key}={tmp_path / key.lower()}.gpkg" for key in ("OUTPUT_ROUTES", "OUTPUT_WAYPOINTS",
+                                                                   "OUTPUT_ROWS")]
+    done = qgis_process.run("run", "uavcoverage:planmission", f"--INPUT={field}",
+                            "--BASE=500200,7398500 [EPSG:32723]", "--SENSOR_WIDTH=6.17", "--FOCAL_LENGTH=5",
+                            "--ALTITUDE=46", "--SIDE_OVERLAP=30", "--SWEEP_ANGLE=90", "--SPEED=12",
+                            "--MAX_FLIGHT_TIME=15", "--MAX_UAVS=3", "--OPERATORS=2", "--SETUP_TIME=3",
+                            "--BATTERIES=4", "--SWAP_TIME=2", "--TIME_LIMIT=5", *outputs)
+    printed = dict(line.split(":\t", 1) for line in done.stdout.split("Results", 1)[1].splitlines()
+                   if ":\t" in line)
+    lower, gap, mission = (float(printed[key]) for key in ("LOWER_BOUND", "GAP", "MISSION_TIME"))
+    assert 0 < lower <= mission and gap == pytest.approx(100 * (mission - lower) / mission, abs=1e-6)
 
 
 def test_bad_value_gives_a_message_not_a_traceback(qgis_process, sample_field, tmp_path):
