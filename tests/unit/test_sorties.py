@@ -27,6 +27,7 @@ from uavcoverage.plugin.core.sorties.search import (
     construct_by_deadline,
     far_first,
 )
+from uavcoverage.plugin.core.sorties.solve import solve_sorties
 from uavcoverage.plugin.core.sorties.work_bound import sortie_work_bound
 
 MINUTE = 60.0
@@ -209,6 +210,21 @@ def test_far_rows_first_lands_a_long_field_sooner_than_the_sweep():
     first = min(plan.order, key=takeoffs.__getitem__)
     assert 59 in {row for row, _ in plan.sorties[first[0]][first[1] - 1]}       # the farthest row flies first
     assert landed[1] < 0.9 * landed[0]
+
+
+def test_the_best_plan_heard_never_gets_worse():
+    """The progress hook says "Best plan …": the descents from the later, worse starts were heard too, so the
+    log's best plan went up (1161 s, then 1355 s … on this job)."""
+    rows, base = rectangle(60, 300.0, 40.0), (150.0, -30.0)
+    fleet = Fleet.uniform(4, 12.0, 10 * MINUTE, 2, 3 * MINUTE, batteries=2, swap_time_s=2 * MINUTE)
+    instance = geometric(rows, base, fleet)[1]
+    instance = replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
+    heard: list[float] = []
+    result = solve_sorties(instance, fleet, list(range(60)), 5.0, 0.0, lambda: False,
+                           lambda best, bound: heard.append(best))
+    assert result is not None and heard
+    assert all(later <= earlier for earlier, later in zip(heard, heard[1:]))
+    assert heard[-1] == pytest.approx(result.mission_s, rel=1e-12)
 
 
 # --- the paper's problem, and the launch order ------------------------------------------------------------

@@ -136,10 +136,18 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
     best, ruin and recreate kicks (:mod:`.perturb`) each followed by the local search, a kick kept when its
     plan is no worse."""
     best = starts[0]
+    heard = [costs.key(best)[0]]
+
+    def on_best(mission: float) -> None:
+        """Pass on a start's descent only where it beats every plan so far (the log says "Best plan")."""
+        if mission < heard[0]:
+            heard[0] = mission
+            on_better(mission)
+
     for start in starts[:STARTS]:
         if costs.key(best)[0] <= target or time.monotonic() >= end:
             break
-        improved = LocalSearch(costs, end, should_stop, on_better).improve(start)
+        improved = LocalSearch(costs, end, should_stop, on_best).improve(start)
         if should_stop():
             raise SolveCancelled()
         if costs.key(improved) < costs.key(best):
@@ -157,5 +165,5 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
             current = kicked
             if costs.key(current) < costs.key(best):
                 best = current
-                on_better(costs.key(best)[0])
+                on_best(costs.key(best)[0])
     return best
