@@ -35,7 +35,7 @@ from .fields import (
     WAYPOINT_FIELDS,
     make_fields,
 )
-from .qgis_io import add_feature, to_qgis_line, to_qgis_line_zm, to_qgis_point
+from .qgis_io import add_feature, set_attributes, to_qgis_line, to_qgis_line_zm, to_qgis_point
 from .row_parameters import row_attributes
 
 
@@ -56,18 +56,18 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
         feature.setGeometry(to_qgis_line_zm(frame, [(x, y, z + lift) for x, y, z in route.flown.points],
                                             [minutes(t) for t in route.flown.times]))
         flight = route.uav.flight
-        feature.setAttributes([route.launch_order, route.sortie, route.uav.name, minutes(route.setup_delay_s),
-                               minutes(route.launch_s), minutes(route.flight_time_s),
-                               minutes(route.land_s), route.length_m, len(route.rows),
-                               100 * route.battery_fraction, area_rows.photo_spacing,
-                               flight.vehicle_type, route.uav.speed_ms, flight.turn_radius_m,
-                               100 * route.uav.reserve_fraction])
+        set_attributes(feature, [route.launch_order, route.sortie, route.uav.name,
+                                 minutes(route.setup_delay_s), minutes(route.launch_s),
+                                 minutes(route.flight_time_s), minutes(route.land_s), route.length_m,
+                                 len(route.rows), 100 * route.battery_fraction, area_rows.photo_spacing,
+                                 flight.vehicle_type, route.uav.speed_ms, flight.turn_radius_m,
+                                 100 * route.uav.reserve_fraction])
         add_feature(routes, feature)
         for seq, wp in enumerate(route.flown.marks, start=1):
             point = QgsFeature(waypoint_fields)
             point.setGeometry(to_qgis_point(frame, wp.xy, wp.alt_m + lift))
-            point.setAttributes([route.launch_order, route.sortie, seq, wp.kind, wp.row_id, wp.alt_m,
-                                 minutes(wp.eta_s)])
+            set_attributes(point, [route.launch_order, route.sortie, seq, wp.kind, wp.row_id, wp.alt_m,
+                                   minutes(wp.eta_s)])
             add_feature(waypoints, point)
         for order, visit in enumerate(route.rows, start=1):
             visits[visit.row_id] = (route.launch_order, route.sortie, order,
@@ -75,7 +75,7 @@ def write_plan_layers(alg, parameters, context, area_rows, plan) -> dict:
     for row in area_rows.decomposition.rows:
         feature = QgsFeature(row_fields)
         feature.setGeometry(to_qgis_line(frame, (row.start, row.end)))
-        feature.setAttributes(row_attributes(row, area_rows) + list(visits[row.row_id]))
+        set_attributes(feature, row_attributes(row, area_rows) + list(visits[row.row_id]))
         add_feature(rows_sink, feature)
     return {"OUTPUT_ROUTES": routes_id, "OUTPUT_WAYPOINTS": waypoints_id, "OUTPUT_ROWS": rows_id}
 
@@ -90,8 +90,8 @@ def write_schedule(alg, parameters, context, plan) -> dict:
     names = {route.launch_order: route.uav.name for route in plan.routes}
     for task in plan.tasks:
         feature = QgsFeature(fields)
-        feature.setAttributes([minutes(task.start_s), minutes(task.end_s), task.kind, task.operator, task.uav,
-                               names[task.uav], task.sortie, task.battery, task.charger])
+        set_attributes(feature, [minutes(task.start_s), minutes(task.end_s), task.kind, task.operator,
+                                 task.uav, names[task.uav], task.sortie, task.battery, task.charger])
         add_feature(sink, feature)
     return {"OUTPUT_SCHEDULE": dest_id}
 
@@ -107,9 +107,9 @@ def write_conflicts(alg, parameters, context, area_rows, plan) -> dict:
     for conflict in report.conflicts if report is not None else ():
         feature = QgsFeature(fields)
         feature.setGeometry(to_qgis_point(area_rows.frame, conflict.xy))
-        feature.setAttributes([conflict.uav_a, conflict.uav_b, minutes(conflict.start_s),
-                               minutes(conflict.end_s), minutes(conflict.closest_s), conflict.distance_m,
-                               conflict.alt_a_m, conflict.alt_b_m, conflict.sortie_a, conflict.sortie_b])
+        set_attributes(feature, [conflict.uav_a, conflict.uav_b, minutes(conflict.start_s),
+                                 minutes(conflict.end_s), minutes(conflict.closest_s), conflict.distance_m,
+                                 conflict.alt_a_m, conflict.alt_b_m, conflict.sortie_a, conflict.sortie_b])
         add_feature(sink, feature)
     return {"OUTPUT_CONFLICTS": dest_id}
 
@@ -216,8 +216,8 @@ def write_positions(alg, parameters, context, area_rows, plan) -> dict:
             feature = QgsFeature(fields)
             feature.setGeometry(QgsGeometry(QgsPoint(x, y, z)))
             kind = kinds[max(0, bisect_right(kind_times, t) - 1)][1] if kinds else ""
-            feature.setAttributes([route.launch_order, route.uav.name, minutes(t),
-                                   start.addSecs(t), z - area_rows.z_offset_m, kind])
+            set_attributes(feature, [route.launch_order, route.uav.name, minutes(t),
+                                     start.addSecs(t), z - area_rows.z_offset_m, kind])
             add_feature(sink, feature)
     return {"OUTPUT_POSITIONS": dest_id}
 

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsCoordinateTransform,
@@ -119,3 +120,19 @@ def add_feature(sink, feature) -> None:
     whole (an attribute it cannot store is dropped with its feature, in silence)."""
     if not sink.addFeature(feature, FAST_INSERT):
         raise QgsProcessingException(tr("Could not write a feature: {error}").format(error=sink.lastError()))
+
+
+def set_attributes(feature, values) -> None:
+    """``feature``'s attributes, numpy scalars as the Python numbers they hold (:func:`python_value`)."""
+    feature.setAttributes(python_values(values))
+
+
+def python_value(value):
+    """``value`` as QGIS converts it: a numpy scalar as the Python number it holds (QGIS takes it for an
+    object: a feature attribute "Could not convert value", a number output printed empty)."""
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def python_values(values) -> list:
+    """Each of ``values`` through :func:`python_value`: the attributes of one feature."""
+    return [python_value(value) for value in values]

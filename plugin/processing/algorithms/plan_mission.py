@@ -42,7 +42,7 @@ from ..plan_outputs import (
     write_positions,
     write_schedule,
 )
-from ..qgis_io import point_refusal
+from ..qgis_io import point_refusal, python_value
 from ..row_parameters import add_photo_outputs, add_row_parameters, compute_rows, photo_outputs
 from ..separation_parameters import (
     add_separation_parameters,
@@ -237,14 +237,15 @@ class PlanMissionAlgorithm(UavAlgorithm):
             outputs["OUTPUT_KML"] = kml_path
         report_plan(feedback, plan)
         report_spacing(feedback, plan, rules.separation_m)
-        outputs.update({
-            "MISSION_TIME": _number(minutes(plan.mission_time_s)),
+        numbers = {
+            "MISSION_TIME": minutes(plan.mission_time_s),
             "UAVS_USED": plan.uavs_used,
             "SOLVER_STATUS": plan.status,
-            "GAP": None if plan.gap is None else _number(100.0 * plan.gap),
-            "LOWER_BOUND": None if plan.lower_bound_s is None else _number(minutes(plan.lower_bound_s)),
-            "MIN_SEPARATION": None if plan.separation is None else _number(plan.separation.min_separation_m),
-        })
+            "GAP": None if plan.gap is None else 100.0 * plan.gap,
+            "LOWER_BOUND": None if plan.lower_bound_s is None else minutes(plan.lower_bound_s),
+            "MIN_SEPARATION": None if plan.separation is None else plan.separation.min_separation_m,
+        }
+        outputs.update({name: python_value(value) for name, value in numbers.items()})
         outputs.update(photos)
         outputs.update(write_uncovered(self, parameters, context, area_rows, area_rows.coverage))
         return outputs
@@ -266,9 +267,3 @@ class PlanMissionAlgorithm(UavAlgorithm):
                                  "battery reserve {reserve:.0f} %.").format(
                 vehicle=model.vehicle_type, speed=speed, radius=model.turn_radius_m, lead=model.lead_in_m,
                 climb=model.climb_rate_ms or 0, descent=model.descent_rate_ms or 0, reserve=100 * reserve))
-
-
-def _number(value: float) -> float:
-    """A Python float for a number output: a numpy scalar is not converted by QGIS, and ``qgis_process``
-    printed it empty (GAP and LOWER_BOUND of a plan of sorties)."""
-    return float(value)
