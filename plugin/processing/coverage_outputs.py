@@ -6,7 +6,7 @@ from qgis.core import QgsFeature, QgsGeometry, QgsProcessingOutputNumber, QgsPro
 from ..core.i18n import tr
 from .compat import SOURCE_POLYGON, WKB_MULTIPOLYGON
 from .fields import UNCOVERED_FIELDS, make_fields
-from .qgis_io import add_feature
+from .qgis_io import add_feature, set_attributes
 
 WARN_UNCOVERED_PCT = 0.5
 """Above this share of the area left out of every photo strip, the log warns."""
@@ -47,7 +47,7 @@ def write_uncovered(alg, parameters, context, area_rows, coverage) -> dict:
         geometry = QgsGeometry.fromWkt(area_rows.frame.to_source(part).wkt)
         geometry.convertToMultiType()
         feature.setGeometry(geometry)
-        feature.setAttributes([float(part.area)])
+        set_attributes(feature, [part.area])
         add_feature(sink, feature)
     outputs["OUTPUT_UNCOVERED"] = dest_id
     return outputs

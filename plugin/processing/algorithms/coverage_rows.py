@@ -14,7 +14,7 @@ from ..base import UavAlgorithm
 from ..compat import SOURCE_LINE, WKB_LINESTRING
 from ..coverage_outputs import add_coverage_outputs, write_uncovered
 from ..fields import ROW_FIELDS, make_fields
-from ..qgis_io import add_feature, to_qgis_line
+from ..qgis_io import add_feature, set_attributes, to_qgis_line
 from ..row_parameters import (
     add_photo_outputs,
     add_row_parameters,
@@ -79,7 +79,7 @@ class CoverageRowsAlgorithm(UavAlgorithm):
                 break
             feature = QgsFeature(fields)
             feature.setGeometry(to_qgis_line(area_rows.frame, (row.start, row.end)))
-            feature.setAttributes(row_attributes(row, area_rows))
+            set_attributes(feature, row_attributes(row, area_rows))
             add_feature(sink, feature)
         photos = photo_outputs(settings, area_rows)
         feedback.pushInfo(tr("{count} rows spaced {spacing:.2f} m, footprint {footprint:.2f} m, "
