@@ -66,6 +66,7 @@ from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, Rout
 from .routing.landing import landing_offsets
 from .routing.paper_model import solve_paper_model
 from .routing.pipeline import PipelineSettings, solve_by_pipeline
+from .sorties.schedule import FlightKey
 from .sorties.search import SortieCosts, SortiePlan, canonical_slots, sweep_order
 from .sorties.solve import solve_sorties
 from .units import minutes
@@ -149,15 +150,44 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
         problem = _Problem(times, fleet, options, progress, budget, interval)
         tours, status, bound = problem.solve_paper_problem(len(rows))
         flights = {(slot, 1): tour for slot, tour in tours.items()}
-        order = [(slot, 1) for slot in sorted(tours)]
+        candidates = [(flights, [(slot, 1) for slot in sorted(tours)])]
     else:
-        flights, order, status, bound = _Problem(times, fleet, options, progress, budget).solve_sorties(rows)
+        candidates, status, bound = _Problem(times, fleet, options, progress, budget).solve_sorties(rows)
     progress.report(0.95, tr("Building the plan"))
-    plan, slots = build_sortie_plan(rows, base, fleet, times, flights, order, status, bound, separation)
+    plan, slots = _landed_soonest(rows, base, fleet, times, candidates, status, bound, separation, progress)
     plan = _honest(plan, options.mip_gap)
     _self_check(plan, slots, rows, fleet, times, modelled, separation)
     progress.report(1.0, "")
     return plan
+
+
+Candidate = tuple[dict[FlightKey, tuple[int, ...]], list[FlightKey]]
+"""A plan as the solvers hand it over: tours by (slot, sortie), and the crew's task list."""
+
+
+def _landed_soonest(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,
+                    candidates: list[Candidate], status: str, bound: float | None,
+                    separation: SeparationRules | None,
+                    progress: Progress) -> tuple[MissionPlan, dict[int, int]]:
+    """The plan of the first candidate (flights, task list), or, with ``separation``, of the one whose last
+    UAV lands first once spaced (:mod:`.plan_builder`: the spacing's cost differs from plan to plan by
+    minutes, more than the routing's runners-up trail its best). A candidate that cannot be spaced is passed
+    over; when none can, the first one's error is raised."""
+    best: tuple[MissionPlan, dict[int, int]] | None = None
+    refused: PlanningError | None = None
+    for flights, order in candidates if separation is not None else candidates[:1]:
+        _raise_if_canceled(progress)
+        try:
+            built = build_sortie_plan(rows, base, fleet, times, flights, order, status, bound, separation)
+        except PlanningError as error:
+            refused = refused or error
+            continue
+        if best is None or built[0].mission_time_s < best[0].mission_time_s:
+            best = built
+    if best is None:
+        assert refused is not None  # nosec B101: every candidate was refused, so one error was kept
+        raise refused
+    return best
 
 
 def _planned_landing_interval(options: SolveOptions, separation: SeparationRules | None) -> float:
@@ -356,8 +386,9 @@ class _Problem:
 
     def solve_sorties(self, rows: tuple[Row, ...]):
         """Several sorties per UAV, or a mixed fleet's launch order (:mod:`.sorties`): the paper's plan first
-        (when its batteries can fly every row once) as a seed, then the search over sorties. Returns (tours
-        by (slot, sortie), the crew's task list, status, proven bound on V)."""
+        (when its batteries can fly every row once) as a seed, then the search over sorties. Returns (the
+        plans, best first, each as tours by (slot, sortie) and the crew's task list; status; proven bound on
+        V)."""
         fleet = self.fleet
         instance = RoutingInstance(self.times, self.delays, self.batteries, self.options.avoid_diagonals)
         costs = SortieCosts(instance, fleet)
@@ -383,7 +414,7 @@ class _Problem:
             raise InfeasibleMission(tr(
                 "No plan of sorties flies every row within the batteries: raise BATTERIES, MAX_UAVS or "
                 "MAX_FLIGHT_TIME, add CHARGERS, or choose a BASE closer to the area."), "BATTERIES")
-        return result.tours, result.order, result.status, result.lower_bound_s
+        return [(result.tours, result.order), *result.runners_up], result.status, result.lower_bound_s
 
     @staticmethod
     def launched(result: RoutingResult) -> dict[int, tuple[int, ...]]:

@@ -11,12 +11,16 @@ import pytest
 from helpers import brute_force_sorties, geometric, ragged, rectangle
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from uavcoverage.plugin.core.errors import InfeasibleMission
+from uavcoverage.plugin.core import planner
+from uavcoverage.plugin.core.errors import InfeasibleMission, PlanningError
 from uavcoverage.plugin.core.mission.crew_check import check_crew
 from uavcoverage.plugin.core.mission.fleet import Fleet, Uav
 from uavcoverage.plugin.core.mission.plan import CHARGE, SETUP, SWAP, Task
+from uavcoverage.plugin.core.mission.separation import SeparationRules
 from uavcoverage.plugin.core.mission.validate import validate_plan
+from uavcoverage.plugin.core.plan_builder import build_sortie_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
+from uavcoverage.plugin.core.progress import NullProgress
 from uavcoverage.plugin.core.sorties.bound import sorties_lower_bound
 from uavcoverage.plugin.core.sorties.exact import exact_plan
 from uavcoverage.plugin.core.sorties.schedule import timeline
@@ -225,6 +229,62 @@ def test_the_best_plan_heard_never_gets_worse():
     assert result is not None and heard
     assert all(later <= earlier for earlier, later in zip(heard, heard[1:]))
     assert heard[-1] == pytest.approx(result.mission_s, rel=1e-12)
+
+
+def _field_job():
+    """:func:`_field`'s job with its geometric times, as the search sees it."""
+    rows, base, fleet = _field(4)
+    times, instance = geometric(rows, base, fleet)
+    usable = np.array([u.usable_flight_s for u in fleet.uavs])
+    return rows, base, fleet, times, replace(instance, batteries=usable)
+
+
+def test_the_runners_up_are_other_whole_plans_close_behind_the_best():
+    rows, base, fleet, times, instance = _field_job()
+    result = solve_sorties(instance, fleet, list(range(24)), 5.0, 0.0, lambda: False)
+    assert result is not None and result.status != "optimal" and result.runners_up
+    missions = []
+    for tours, order in [(result.tours, result.order), *result.runners_up]:
+        plan, _ = build_sortie_plan(rows, base, fleet, times, tours, order, result.status,
+                                    result.lower_bound_s)
+        assert validate_plan(plan, rows, fleet, check_flown=False).ok
+        missions.append(plan.mission_time_s)
+    assert missions[0] == pytest.approx(result.mission_s, rel=1e-9)
+    assert all(missions[0] <= other <= missions[0] * 1.01 for other in missions[1:])
+    assert len({(tuple(sorted(t.items())), tuple(o)) for t, o in [(result.tours, result.order),
+                                                                 *result.runners_up]}) == len(missions)
+
+
+def test_with_separation_the_plan_that_lands_soonest_once_spaced_is_flown(monkeypatch):
+    """The spacing after the routing costs each candidate differently: the planner builds them all and keeps
+    the one whose last UAV lands first; one that cannot be spaced is passed over."""
+    rows, base, fleet, times, instance = _field_job()
+    result = solve_sorties(instance, fleet, list(range(24)), 5.0, 0.0, lambda: False)
+    candidates = [(result.tours, result.order), *result.runners_up]
+    rules = SeparationRules(50.0, 10.0, 30.0)
+    spaced = [build_sortie_plan(rows, base, fleet, times, t, o, result.status, result.lower_bound_s, rules)[0]
+              for t, o in candidates]
+    chosen, _ = planner._landed_soonest(rows, base, fleet, times, candidates, result.status,
+                                        result.lower_bound_s, rules, NullProgress())
+    assert chosen.mission_time_s == min(plan.mission_time_s for plan in spaced)
+    unspaced, _ = planner._landed_soonest(rows, base, fleet, times, candidates, result.status,
+                                          result.lower_bound_s, None, NullProgress())
+    assert unspaced.mission_time_s == pytest.approx(result.mission_s, rel=1e-9)      # the first, as routed
+    refused = candidates[0][0]
+    built = planner.build_sortie_plan
+
+    def refuse_first(rows_, base_, fleet_, times_, tours, *rest):
+        if tours is refused:
+            raise PlanningError("cannot be spaced", "SEPARATION")
+        return built(rows_, base_, fleet_, times_, tours, *rest)
+
+    monkeypatch.setattr(planner, "build_sortie_plan", refuse_first)
+    others, _ = planner._landed_soonest(rows, base, fleet, times, candidates, result.status,
+                                        result.lower_bound_s, rules, NullProgress())
+    assert others.mission_time_s == min(plan.mission_time_s for plan in spaced[1:])
+    with pytest.raises(PlanningError, match="cannot be spaced"):
+        planner._landed_soonest(rows, base, fleet, times, candidates[:1], result.status, result.lower_bound_s,
+                                rules, NullProgress())
 
 
 # --- the paper's problem, and the launch order ------------------------------------------------------------

@@ -46,6 +46,10 @@ START_SHARE = 0.3
 WORK_BOUND_SHARE = 0.3
 WORK_BOUND_MAX_S = 20.0
 """Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50)."""
+RUNNERS_UP = 2
+RUNNER_UP_SHARE = 0.01
+"""Other plans the search found, at most this many and this much slower than the best: the spacing after the
+routing (:mod:`..plan_builder`) may land one of them sooner."""
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,9 @@ class SortieResult:
     mission_s: float
     status: str
     lower_bound_s: float
+    runners_up: tuple[tuple[dict[FlightKey, tuple[int, ...]], list[FlightKey]], ...] = ()
+    """Other plans (tours, task list) within :data:`RUNNER_UP_SHARE` of ``mission_s``, the best first (none
+    when the best is proven optimal)."""
 
 
 def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int], time_limit_s: float,
@@ -89,8 +96,9 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     target = bound * (1 + max(mip_gap, TOLERANCE))
     exact_possible = exact_applies(costs)
     share = SEARCH_SHARE if exact_possible else 1.0
+    shortlist = _Shortlist(costs)
     best = _searched(costs, starts, time.monotonic() + (deadline - time.monotonic()) * share, target,
-                     should_stop, lambda mission: hear(mission, bound), seed)
+                     should_stop, lambda mission: hear(mission, bound), seed, shortlist)
     mission = costs.key(best)[0]
     status = OPTIMAL if mission <= target else TIME_LIMIT
     if status != OPTIMAL and exact_possible:
@@ -99,9 +107,33 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
             best, status = proven, OPTIMAL
             mission = bound = costs.key(proven)[0]
     hear(mission, bound)
-    tours = {(slot, index + 1): costs.nodes(slot, passes)
-             for slot, sorties in best.sorties.items() for index, passes in enumerate(sorties)}
-    return SortieResult(tours, list(best.order), mission, status, min(bound, mission))
+    others = () if status == OPTIMAL else tuple((_tours(costs, plan), list(plan.order))
+                                                for plan in shortlist.behind(best))
+    return SortieResult(_tours(costs, best), list(best.order), mission, status, min(bound, mission), others)
+
+
+def _tours(costs: SortieCosts, plan: SortiePlan) -> dict[FlightKey, tuple[int, ...]]:
+    return {(slot, index + 1): costs.nodes(slot, passes)
+            for slot, sorties in plan.sorties.items() for index, passes in enumerate(sorties)}
+
+
+class _Shortlist:
+    """The best distinct plans offered (by :meth:`SortieCosts.key`), for :attr:`SortieResult.runners_up`."""
+
+    def __init__(self, costs: SortieCosts):
+        self.costs = costs
+        self.plans: dict[tuple[float, float], SortiePlan] = {}
+
+    def offer(self, plan: SortiePlan) -> None:
+        self.plans.setdefault(self.costs.key(plan), plan)
+        for key in sorted(self.plans)[RUNNERS_UP + 1:]:
+            del self.plans[key]
+
+    def behind(self, best: SortiePlan) -> list[SortiePlan]:
+        """The plans other than ``best``, best first, within :data:`RUNNER_UP_SHARE` of its mission time."""
+        first = self.costs.key(best)
+        return [self.plans[key] for key in sorted(self.plans)
+                if key != first and key[0] <= first[0] * (1 + RUNNER_UP_SHARE)][:RUNNERS_UP]
 
 
 def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan], low: float, end: float,
@@ -131,11 +163,13 @@ def _starts(costs: SortieCosts, sweep: Sequence[int], seeds: Sequence[SortiePlan
 
 
 def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: float,
-              should_stop: Callable[[], bool], on_better: Callable[[float], None], seed: int) -> SortiePlan:
+              should_stop: Callable[[], bool], on_better: Callable[[float], None], seed: int,
+              shortlist: _Shortlist) -> SortiePlan:
     """The best plan found by ``end``: the local search on the first :data:`STARTS` starts, then, from the
     best, ruin and recreate kicks (:mod:`.perturb`) each followed by the local search, a kick kept when its
-    plan is no worse."""
+    plan is no worse. Every start's local optimum and every kept kick is offered to ``shortlist``."""
     best = starts[0]
+    shortlist.offer(best)
     heard = [costs.key(best)[0]]
 
     def on_best(mission: float) -> None:
@@ -150,6 +184,7 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
         improved = LocalSearch(costs, end, should_stop, on_best).improve(start)
         if should_stop():
             raise SolveCancelled()
+        shortlist.offer(improved)
         if costs.key(improved) < costs.key(best):
             best = improved
     current, kicks = best, RuinRecreate(costs, random.Random(seed))  # nosec B311  # search kicks, not secrets
@@ -163,6 +198,7 @@ def _searched(costs: SortieCosts, starts: list[SortiePlan], end: float, target: 
         kicked = search.improve(kicked)
         if costs.key(kicked) <= costs.key(current):
             current = kicked
+            shortlist.offer(current)
             if costs.key(current) < costs.key(best):
                 best = current
                 on_best(costs.key(best)[0])
