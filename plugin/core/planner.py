@@ -185,7 +185,7 @@ def _landed_soonest(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.
         if best is None or built[0].mission_time_s < best[0].mission_time_s:
             best = built
     if best is None:
-        assert refused is not None  # nosec B101: every candidate was refused, so one error was kept
+        assert refused is not None  # nosec B101  # every candidate was refused: one error was kept
         raise refused
     return best
 
