@@ -66,9 +66,8 @@ from .routing.instance import INFEASIBLE, NO_SOLUTION, OPTIMAL, TIME_LIMIT, Rout
 from .routing.landing import landing_offsets
 from .routing.paper_model import solve_paper_model
 from .routing.pipeline import PipelineSettings, solve_by_pipeline
-from .sorties.schedule import FlightKey
 from .sorties.search import SortieCosts, SortiePlan, canonical_slots, sweep_order
-from .sorties.solve import solve_sorties
+from .sorties.solve import Candidate, solve_sorties
 from .units import minutes
 
 _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
@@ -159,10 +158,6 @@ def plan_mission(rows: Sequence[Row], base: Point, fleet: Fleet, options: SolveO
     _self_check(plan, slots, rows, fleet, times, modelled, separation)
     progress.report(1.0, "")
     return plan
-
-
-Candidate = tuple[dict[FlightKey, tuple[int, ...]], list[FlightKey]]
-"""A plan as the solvers hand it over: tours by (slot, sortie), and the crew's task list."""
 
 
 def _landed_soonest(rows: tuple[Row, ...], base: Point, fleet: Fleet, times: np.ndarray,

@@ -52,6 +52,10 @@ RUNNER_UP_SHARE = 0.01
 routing (:mod:`..plan_builder`) may land one of them sooner."""
 
 
+Candidate = tuple[dict[FlightKey, tuple[int, ...]], list[FlightKey]]
+"""A plan as the solvers hand it over: tours by (slot, sortie) in node indices, and the crew's task list."""
+
+
 @dataclass(frozen=True)
 class SortieResult:
     tours: dict[FlightKey, tuple[int, ...]]
@@ -61,7 +65,7 @@ class SortieResult:
     mission_s: float
     status: str
     lower_bound_s: float
-    runners_up: tuple[tuple[dict[FlightKey, tuple[int, ...]], list[FlightKey]], ...] = ()
+    runners_up: tuple[Candidate, ...] = ()
     """Other plans (tours, task list) within :data:`RUNNER_UP_SHARE` of ``mission_s``, the best first (none
     when the best is proven optimal)."""
 
