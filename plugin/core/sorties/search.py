@@ -230,7 +230,7 @@ def construct(costs: SortieCosts, slots: Sequence[int], sweep: Sequence[int], fi
         return max(queues[slot], key=lambda lane: trips[lane[0]] if lane else -np.inf)
 
     done: set[int] = set()
-    while any(lane for lanes_ in queues.values() for lane in lanes_):
+    while any(lane for own in queues.values() for lane in own):
         options = []
         for slot in slots:
             sortie = len(plan.sorties[slot]) + 1
