@@ -12,7 +12,7 @@ and fill factors are tried, and the plan a crew would make by hand: the area in 
 *Far rows first* (:func:`far_first`): the sweep cut at the row nearest the base, each part flown from its
 far end in, the next sortie taking the part whose next row is farther: the long transits go to the first
 sorties, which have a whole battery, and the last sorties, cut short by the landing time, fly the rows
-near the base (with the base at one end of a long field, this alone saves 8 % on the bench).
+near the base (8 % sooner on bench/sorties.py's long field with the base at one end, r200-m8-o4-b2).
 
 **Local search** (:class:`LocalSearch`). On the UAV that lands last: move one of its rows into another
 sortie (best place and direction), hand its last sortie to another UAV or to one not yet used, merge two
