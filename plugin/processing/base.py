@@ -33,6 +33,7 @@ from ..core.i18n import tr, tr_noop
 from ..dependencies import GEOMETRY, refusal_message
 from .compat import FLAG_ADVANCED
 from .named_enum import NamedEnumParameter
+from .qgis_io import python_value
 from .staging import StagedOutputs, raw_destination
 from .styling import attach_post_processors, embed_default_styles
 
@@ -236,7 +237,7 @@ class UavAlgorithm(QgsProcessingAlgorithm):
             staged.discard()
         self._styled_outputs = {results[key]: name for key, name in self.styles.items() if results.get(key)}
         attach_post_processors(context, self._styled_outputs)
-        return results
+        return {name: python_value(value) for name, value in results.items()}
 
     def postProcessAlgorithm(self, context, feedback):
         embed_default_styles(context, self._styled_outputs, feedback)

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsCoordinateTransform,
@@ -128,9 +127,11 @@ def set_attributes(feature, values) -> None:
 
 
 def python_value(value):
-    """``value`` as QGIS converts it: a numpy scalar as the Python number it holds (QGIS takes it for an
-    object: a feature attribute "Could not convert value", a number output printed empty)."""
-    return value.item() if isinstance(value, np.generic) else value
+    """``value`` as QGIS converts it: a numpy scalar (anything with ``item()`` and the shape ``()``) as the
+    Python number it holds (QGIS takes it for an object: a feature attribute "Could not convert value", a
+    number output printed empty). No numpy import: the provider loads, and names what is missing, without
+    it."""
+    return value.item() if getattr(value, "shape", None) == () and hasattr(value, "item") else value
 
 
 def python_values(values) -> list:

@@ -42,7 +42,7 @@ from ..plan_outputs import (
     write_positions,
     write_schedule,
 )
-from ..qgis_io import point_refusal, python_value
+from ..qgis_io import point_refusal
 from ..row_parameters import add_photo_outputs, add_row_parameters, compute_rows, photo_outputs
 from ..separation_parameters import (
     add_separation_parameters,
@@ -237,15 +237,14 @@ class PlanMissionAlgorithm(UavAlgorithm):
             outputs["OUTPUT_KML"] = kml_path
         report_plan(feedback, plan)
         report_spacing(feedback, plan, rules.separation_m)
-        numbers = {
+        outputs.update({
             "MISSION_TIME": minutes(plan.mission_time_s),
             "UAVS_USED": plan.uavs_used,
             "SOLVER_STATUS": plan.status,
             "GAP": None if plan.gap is None else 100.0 * plan.gap,
             "LOWER_BOUND": None if plan.lower_bound_s is None else minutes(plan.lower_bound_s),
             "MIN_SEPARATION": None if plan.separation is None else plan.separation.min_separation_m,
-        }
-        outputs.update({name: python_value(value) for name, value in numbers.items()})
+        })
         outputs.update(photos)
         outputs.update(write_uncovered(self, parameters, context, area_rows, area_rows.coverage))
         return outputs
