@@ -267,6 +267,19 @@ def brute_force_sorties(times: np.ndarray, fleet: Fleet, avoid_diagonals: bool =
     return best
 
 
+def least_work_by_count(times: np.ndarray, fleet: Fleet, avoid_diagonals: bool = True) -> dict[int, float]:
+    """By count of sorties S, the least Σ (flight + swap) over every cut of the rows into S sorties (each its
+    best tour by :func:`best_tour` within the battery), by enumeration: what eq. 50 bounds at S."""
+    rows = (times.shape[1] - 1) // 2
+    battery = fleet.uavs[0].usable_flight_s
+    least: dict[int, float] = {}
+    for partition in set_partitions(list(range(rows))):
+        work = sum(best_tour(times[0], block, avoid_diagonals, battery) for block in partition)
+        count = len(partition)
+        least[count] = min(least.get(count, inf), work + count * fleet.swap_time_s)
+    return {count: work for count, work in least.items() if work < inf}
+
+
 # --- the plan check -----------------------------------------------------------------------------------------
 
 def check_as_plan(result: RoutingResult, rows, base, fleet: Fleet, times) -> ValidationReport:

@@ -3,12 +3,13 @@ the search's plans checked by the independent validator, the paper's problem unc
 whose table order does not matter."""
 from __future__ import annotations
 
+import itertools
 import time
 from dataclasses import replace
 
 import numpy as np
 import pytest
-from helpers import brute_force_sorties, geometric, ragged, rectangle
+from helpers import brute_force_sorties, geometric, least_work_by_count, ragged, rectangle
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from uavcoverage.plugin.core import planner
@@ -21,7 +22,12 @@ from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.plan_builder import build_sortie_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.progress import NullProgress
-from uavcoverage.plugin.core.sorties.bound import sorties_lower_bound
+from uavcoverage.plugin.core.sorties.bound import (
+    LEVEL_PRECISION_S,
+    SortiesBound,
+    most_flown,
+    sorties_lower_bound,
+)
 from uavcoverage.plugin.core.sorties.exact import exact_plan
 from uavcoverage.plugin.core.sorties.schedule import timeline
 from uavcoverage.plugin.core.sorties.search import (
@@ -104,8 +110,12 @@ def test_the_bound_never_beats_brute_force_and_the_exact_search_meets_it(job):
     optimum = brute_force_sorties(times, fleet)
     bound = sorties_lower_bound(instance, fleet)
     assert bound <= optimum * (1 + 1e-9)
-    work = sortie_work_bound(instance, fleet, time.monotonic() + 30.0, lambda: False)
-    assert bound <= sorties_lower_bound(instance, fleet, work) <= optimum * (1 + 1e-9)
+    work = _work_lines(instance, fleet)
+    # both bisect to within LEVEL_PRECISION_S below their least V, from brackets of their own
+    assert bound <= sorties_lower_bound(instance, fleet, work) + LEVEL_PRECISION_S
+    assert sorties_lower_bound(instance, fleet, work) <= optimum * (1 + 1e-9)
+    for count, least in least_work_by_count(times, fleet).items():
+        assert work.at(np.array([count]))[0] <= least * (1 + 1e-9)
     costs = SortieCosts(instance, fleet)
     sweep = list(range(costs.rows))
     start = next((plan for fill in (1.0, 0.8) for m in range(fleet.size, 0, -1)
@@ -118,6 +128,13 @@ def test_the_bound_never_beats_brute_force_and_the_exact_search_meets_it(job):
     assert proven is not None
     assert costs.key(proven)[0] == pytest.approx(optimum, rel=1e-9)
     assert costs.feasible(proven)
+
+
+def _work_lines(instance, fleet, seconds: float = 30.0):
+    """The lines of eq. 50 steered by the mission bound, as the pipeline prices them."""
+    bounds = SortiesBound(instance, fleet)
+    return sortie_work_bound(instance, fleet, time.monotonic() + seconds, lambda: False,
+                             lambda lines: bounds.least(lines)[1])
 
 
 # --- plans of sorties, checked by the validator -----------------------------------------------------------
@@ -330,14 +347,45 @@ def test_the_setup_cascade_can_make_a_second_sortie_beat_a_second_uav():
 
 def test_the_lp_work_bound_sees_the_transit_to_far_rows():
     """Rows far from the base (each sortie flies most of its battery getting there and back): the LP over
-    sorties (eqs. 50–51) proves more than the combinatorial bound, and never more than a plan flies."""
+    sorties (eqs. 50–51) proves more than the combinatorial bound, and never more than a plan flies. Priced
+    at the count of sorties the bound rests on, with each UAV's batteries (eq. 56), it proves the plan within
+    10 % (with the count free and eq. 37 alone it proved 1355 s against a plan of 1616 s: 16 %)."""
     rows = rectangle(40, 400.0, 40.0)
     fleet = Fleet.uniform(3, 12.0, 12 * MINUTE, 2, 3 * MINUTE, batteries=4, swap_time_s=2 * MINUTE)
     times, instance = geometric(rows, (200.0, -1500.0), fleet)
     instance = replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
-    work = sortie_work_bound(instance, fleet, time.monotonic() + 30.0, lambda: False)
+    work = _work_lines(instance, fleet)
     plan = plan_mission(rows, (200.0, -1500.0), fleet, SolveOptions(time_limit_s=5), times=times)
     flown = sum(route.flight_time_s + fleet.swap_time_s for route in plan.routes)
-    assert 0 < work <= flown * (1 + 1e-9)
-    assert sorties_lower_bound(instance, fleet) < sorties_lower_bound(instance, fleet, work) \
-        <= plan.mission_time_s * (1 + 1e-9)
+    assert 0 < work.at(np.array([plan.sorties]))[0] <= flown * (1 + 1e-9)
+    proven = sorties_lower_bound(instance, fleet, work)
+    assert sorties_lower_bound(instance, fleet) < proven <= plan.mission_time_s * (1 + 1e-9)
+    assert plan.mission_time_s <= 1.10 * proven
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0, 3000), min_size=1, max_size=4), st.floats(0, 6000), st.floats(100, 1500),
+       st.floats(0, 300), st.integers(1, 4))
+def test_the_most_the_uavs_can_fly_is_the_best_share_of_sorties(takeoffs, v, battery, swap, most):
+    """Eq. 56's left side for every S against every way of giving the m UAVs 1 … B sorties each."""
+    takeoffs = np.sort(np.asarray(takeoffs))
+    m = len(takeoffs)
+    counts = m * most + 2
+    expected = np.full(counts, -np.inf)
+    for shares in itertools.product(range(1, most + 1), repeat=m):
+        flown = sum(min(n * battery, v - d - (n - 1) * swap) for n, d in zip(shares, takeoffs))
+        expected[sum(shares) - m] = max(expected[sum(shares) - m], flown)
+    assert most_flown(takeoffs, v, battery, swap, most, counts) == pytest.approx(expected, rel=1e-9, abs=1e-6)
+
+
+def test_the_exact_search_says_no_plan_when_a_row_is_out_of_reach():
+    """A row no battery can fly there and back: no plan, said as None (it was a ValueError)."""
+    rows = rectangle(3, 400.0, 600.0)                     # rows at y = 300, 900, 1500
+    fleet = Fleet.uniform(1, 12.0, 200.0, 1, 0.0, batteries=2)
+    times, instance = geometric(rows, (200.0, 0.0), fleet)
+    instance = replace(instance, batteries=np.array([u.usable_flight_s for u in fleet.uavs]))
+    costs = SortieCosts(instance, fleet)
+    trips = [times[0, 0, 2 * r + 1] + times[0, 2 * r + 1, 2 * r + 2] + times[0, 2 * r + 2, 0]
+             for r in range(3)]
+    assert min(trips) < 200.0 < max(trips)                # the near rows fit, the far one does not
+    assert exact_plan(costs, None, time.monotonic() + 10.0, lambda: False) is None

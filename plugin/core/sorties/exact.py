@@ -60,6 +60,8 @@ def exact_plan(costs: SortieCosts, incumbent: SortiePlan | None, deadline: float
         if should_stop():
             raise SolveCancelled() from None
         return None
+    if int(np.bitwise_or.reduce(table.masks, initial=0)) != (1 << costs.rows) - 1:
+        return incumbent                        # a row no sortie within the battery can fly: no plan exists
     search = _Search(costs, table.masks.tolist(), table.flights.tolist(),
                      costs.key(incumbent)[0] if incumbent is not None else float("inf"), deadline,
                      should_stop)

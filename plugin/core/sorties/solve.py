@@ -1,7 +1,8 @@
 """The pipeline for plans of sorties (issue 17): bound, constructions, local search, the exact search.
 
-1. The bound of eqs. 36–39 (:mod:`.bound`); no (m, S) allowed: infeasible. After the constructions, when
-   the best is not proven, the LP work bound of :mod:`.work_bound` (eqs. 50–51) raises it.
+1. The bound of eqs. 36–39 and 56 (:mod:`.bound`); no (m, S) allowed: infeasible. After the constructions,
+   when the best is not proven, the LP work bound of :mod:`.work_bound` (eqs. 50–51) raises it, priced at the
+   count of sorties the bound rests on.
 2. Constructions (:func:`.search.construct`) for every number of UAVs m and each fill factor, along the
    sweep and far rows first (:func:`.search.far_first`), and the given seed plans (the single-sortie plan
    of :mod:`..routing.pipeline`, when one exists); the best few go on.
@@ -21,7 +22,7 @@ from ..errors import SolveCancelled
 from ..mission.fleet import Fleet
 from ..routing.budget import TOLERANCE
 from ..routing.instance import OPTIMAL, TIME_LIMIT, RoutingInstance
-from .bound import sorties_lower_bound
+from .bound import SortiesBound
 from .exact import exact_applies, exact_plan
 from .perturb import RuinRecreate
 from .schedule import FlightKey
@@ -43,9 +44,10 @@ STARTS = 3
 """Constructions taken on to the local search."""
 START_SHARE = 0.3
 """Of the time limit, the constructions' share (at least one is always made)."""
-WORK_BOUND_SHARE = 0.3
-WORK_BOUND_MAX_S = 20.0
-"""Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50)."""
+WORK_BOUND_SHARE = 0.5
+WORK_BOUND_MAX_S = 30.0
+"""Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50;
+on the bench's jobs of 100–250 rows it settles in 11–30 s, and the search has stopped improving by 10 s)."""
 RUNNERS_UP = 2
 RUNNER_UP_SHARE = 0.01
 """Other plans the search found, at most this many and this much slower than the best: the spacing after the
@@ -78,7 +80,8 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     none (the bound is infinite, or no construction fits the batteries). ``seed`` seeds the kicks: the same
     input and seed give the same plan whenever the clock cuts no stage short."""
     deadline = time.monotonic() + time_limit_s
-    bound = sorties_lower_bound(instance, fleet)
+    bounds = SortiesBound(instance, fleet)
+    bound = bounds.least()[0]
     if bound == float("inf"):
         return None
     costs = SortieCosts(instance, fleet)
@@ -92,10 +95,11 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     hear(costs.key(starts[0])[0], bound)
     if costs.key(starts[0])[0] > bound * (1 + max(mip_gap, TOLERANCE)):
         work_end = time.monotonic() + min(WORK_BOUND_MAX_S, (deadline - time.monotonic()) * WORK_BOUND_SHARE)
-        work = sortie_work_bound(instance, fleet, work_end, should_stop)
+        lines = sortie_work_bound(instance, fleet, work_end, should_stop,
+                                  lambda lines: bounds.least(lines)[1])
         if should_stop():
             raise SolveCancelled()
-        bound = max(bound, sorties_lower_bound(instance, fleet, work))
+        bound = max(bound, bounds.least(lines)[0])
         hear(costs.key(starts[0])[0], bound)
     target = bound * (1 + max(mip_gap, TOLERANCE))
     exact_possible = exact_applies(costs)
