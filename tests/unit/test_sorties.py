@@ -22,6 +22,7 @@ from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.plan_builder import build_sortie_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.progress import NullProgress
+from uavcoverage.plugin.core.routing.route_bound import Passes
 from uavcoverage.plugin.core.sorties.bound import (
     LEVEL_PRECISION_S,
     SortiesBound,
@@ -38,7 +39,7 @@ from uavcoverage.plugin.core.sorties.search import (
     far_first,
 )
 from uavcoverage.plugin.core.sorties.solve import solve_sorties
-from uavcoverage.plugin.core.sorties.work_bound import sortie_work_bound
+from uavcoverage.plugin.core.sorties.work_bound import aligned_grid, sortie_work_bound
 
 MINUTE = 60.0
 
@@ -389,3 +390,19 @@ def test_the_exact_search_says_no_plan_when_a_row_is_out_of_reach():
              for r in range(3)]
     assert min(trips) < 200.0 < max(trips)                # the near rows fit, the far one does not
     assert exact_plan(costs, None, time.monotonic() + 10.0, lambda: False) is None
+
+
+def test_the_pricing_grid_fits_the_typical_step_whole():
+    """On parallel rows of one length the step to the next row is a whole number of grid units, so rounding
+    each step down loses nothing there; the grid is never coarser than asked."""
+    rows = rectangle(12, 700.0, 15.0)
+    fleet = Fleet.uniform(2, 12.0, 20 * MINUTE, 1, 3 * MINUTE, batteries=2, swap_time_s=2 * MINUTE)
+    times, _ = geometric(rows, (350.0, -400.0), fleet)
+    passes = Passes.of(times[0], len(rows), True)
+    coarsest = 7.3
+    delta = aligned_grid(passes, coarsest)
+    adjacent = passes.step[1, 2]                    # row 1 flown from its start, then row 2 from its end
+    units = np.floor(adjacent / delta * (1 - 1e-9))
+    assert delta <= coarsest
+    assert adjacent - units * delta < 1e-4 * adjacent
+    assert np.median(np.min(passes.step, axis=0)) == pytest.approx(adjacent)
