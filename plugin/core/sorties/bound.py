@@ -62,9 +62,9 @@ from ..routing.instance import RoutingInstance
 from .work_bound import WorkLines
 
 ROUNDING_S = 1e-6
+"""Seconds of slack in eqs. 39's and 56's comparisons: a sum in another order may differ in its last bits."""
 LEVEL_PRECISION_S = 1e-3
 """The bisections of eqs. 39 and 56 stop this close (seconds) below the least V that meets them."""
-"""Seconds of slack in eq. 39's comparisons: a sum in another order may differ in its last bits."""
 
 
 class SortiesBound:

@@ -22,9 +22,9 @@ fewer, longer walks than any plan flies. Every sortie costs at most L + t_w, so 
 S·(L + t_w) is ruled out (no plan has S sorties), and the bound moves on to more sorties.
 
 Ω and ρ: times are the fastest UAV's legs in units of δ rounded *down*
-(:class:`..routing.route_bound.Pricer`), so a walk's units·δ never exceed its flight, and walks have at most
-⌊L/δ⌋ units: every sortie is such a walk. ρ(π) = min over (units τ, last pass p) of
-δ·(τ + home units of p) + t_w − best prize(τ, p).
+(:class:`..routing.route_bound.Pricer`; δ from :func:`aligned_grid`), so a walk's units·δ never exceed
+its flight, and walks have at most ⌊L/δ⌋ units: every sortie is such a walk. ρ(π) = min over (units τ,
+last pass p) of δ·(τ + home units of p) + t_w − best prize(τ, p).
 
 **The mission time** (eq. 51). UAV r (in order of first take-off) is busy from its first take-off at
 d_r ≥ max(t_s·ceil(r/O), t_s + (r − 1)·Δ_L) (eq. 37) with Σ_s F_s + (n_r − 1)·t_w; over the m UAVs that fly
