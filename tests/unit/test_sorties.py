@@ -23,6 +23,7 @@ from uavcoverage.plugin.core.plan_builder import build_sortie_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
 from uavcoverage.plugin.core.progress import NullProgress
 from uavcoverage.plugin.core.routing.route_bound import Passes
+from uavcoverage.plugin.core.sorties import solve as sorties_solve
 from uavcoverage.plugin.core.sorties.bound import (
     LEVEL_PRECISION_S,
     SortiesBound,
@@ -406,3 +407,21 @@ def test_the_pricing_grid_fits_the_typical_step_whole():
     assert delta <= coarsest
     assert adjacent - units * delta < 1e-4 * adjacent
     assert np.median(np.min(passes.step, axis=0)) == pytest.approx(adjacent)
+
+
+def test_the_lp_work_bound_stops_once_it_proves_the_plan_and_is_heard_as_it_rises(monkeypatch):
+    """The steering of the LP: the count the bound rests on while the plan is not proven within the gap,
+    None (stop) once it is; each rise of the bound reaches the progress (here without the wait between)."""
+    monkeypatch.setattr(sorties_solve, "PROGRESS_EVERY_S", 0.0)
+
+    class Levels:                                  # the mission bound as the lines rise
+        def __init__(self):
+            self.levels = iter([(90.0, 7), (95.0, 8), (99.5, 8)])
+
+        def least(self, lines):
+            return next(self.levels)
+
+    heard = []
+    steering = sorties_solve._Steering(Levels(), 100.0, 0.01, 80.0, lambda best, bound: heard.append(bound))
+    assert [steering(None) for _ in range(3)] == [7, 8, None]      # 100 ≤ 99.5 × 1.01: proven
+    assert heard == [90.0, 95.0, 99.5]

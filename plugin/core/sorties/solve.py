@@ -36,7 +36,7 @@ from .search import (
     construct_by_deadline,
     far_first,
 )
-from .work_bound import sortie_work_bound
+from .work_bound import WorkLines, sortie_work_bound
 
 SEARCH_SHARE = 0.25
 """Share of the time limit for the local search when the exact search may follow."""
@@ -48,6 +48,8 @@ WORK_BOUND_SHARE = 0.5
 WORK_BOUND_MAX_S = 30.0
 """Of the time left after the constructions, at most this share and this long: the LP work bound (eq. 50;
 on the bench's jobs of 100–250 rows it settles in 11–30 s, and the search has stopped improving by 10 s)."""
+PROGRESS_EVERY_S = 2.0
+"""While the LP work bound rises, the progress hears of it at most this often."""
 RUNNERS_UP = 2
 RUNNER_UP_SHARE = 0.01
 """Other plans the search found, at most this many and this much slower than the best: the spacing after the
@@ -95,8 +97,8 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     hear(costs.key(starts[0])[0], bound)
     if costs.key(starts[0])[0] > bound * (1 + max(mip_gap, TOLERANCE)):
         work_end = time.monotonic() + min(WORK_BOUND_MAX_S, (deadline - time.monotonic()) * WORK_BOUND_SHARE)
-        lines = sortie_work_bound(instance, fleet, work_end, should_stop,
-                                  lambda lines: bounds.least(lines)[1])
+        steering = _Steering(bounds, costs.key(starts[0])[0], max(mip_gap, TOLERANCE), bound, hear)
+        lines = sortie_work_bound(instance, fleet, work_end, should_stop, steering)
         if should_stop():
             raise SolveCancelled()
         bound = max(bound, bounds.least(lines)[0])
@@ -118,6 +120,24 @@ def solve_sorties(instance: RoutingInstance, fleet: Fleet, sweep: Sequence[int],
     others = () if status == OPTIMAL else tuple((_tours(costs, plan), list(plan.order))
                                                 for plan in shortlist.behind(best))
     return SortieResult(_tours(costs, best), list(best.order), mission, status, min(bound, mission), others)
+
+
+class _Steering:
+    """What the LP work bound prices next (:func:`.work_bound.sortie_work_bound`): the count of sorties the
+    bound rests on, or None once it proves ``best`` within ``gap``; a bound that rose is told to ``hear`` at
+    most every :data:`PROGRESS_EVERY_S` seconds."""
+
+    def __init__(self, bounds: SortiesBound, best: float, gap: float, bound: float,
+                 hear: Callable[[float, float], None]):
+        self.bounds, self.best, self.gap, self.hear = bounds, best, gap, hear
+        self.told, self.told_at = bound, time.monotonic()
+
+    def __call__(self, lines: WorkLines) -> int | None:
+        level, count = self.bounds.least(lines)
+        if level > self.told and time.monotonic() - self.told_at >= PROGRESS_EVERY_S:
+            self.hear(self.best, level)
+            self.told, self.told_at = level, time.monotonic()
+        return None if self.best <= level * (1 + self.gap) else count
 
 
 def _tours(costs: SortieCosts, plan: SortiePlan) -> dict[FlightKey, tuple[int, ...]]:
