@@ -104,6 +104,22 @@ def test_two_uavs_launched_together_pay_one_landing_interval_and_the_bound_prove
         pytest.approx(120.0)
 
 
+def test_the_route_lp_assigns_landing_positions_and_proves_the_optimum_the_summed_slots_miss():
+    # UAV 1 (no delay) alone can fly the long row in time (10 + 300 + 10 s, arriving at 320 s); UAV 2 (250 s
+    # later) flies the short one (10 + 80 + 10 s, arriving at 350 s), 30 s after UAV 1 where 60 s are needed:
+    # the best spaced plan lands at 320 and 380 s (one UAV for both rows: 410 s). Summed over both UAVs the
+    # landings allow 0 + 320 + 250 + 100 ≤ 2T − 60, T ≥ 365 s only; the landing positions of eq. 57 see that
+    # whichever lands first must be down by T − 60 s.
+    times = two_rows(80.0)
+    times[:, 1, 2] = times[:, 2, 1] = 300.0
+    delays, batteries = np.array([0.0, 250.0]), np.full(2, 1e5)
+    optimum = spaced_optimum(times, delays, batteries, 60.0, False)
+    assert optimum == pytest.approx(380.0)
+    instance = offset_instance(times, delays, batteries, 60.0, avoid_diagonals=False)
+    assert mission_lower_bound(instance) < 370.0
+    assert route_lower_bound(instance, 500.0) == pytest.approx(optimum, rel=2e-4)
+
+
 def test_the_offsets_of_the_capacity_bound_go_largest_to_the_smallest_key():
     assert offsets_against(np.array([300.0, 100.0, 200.0]), 10.0).tolist() == [0.0, 20.0, 10.0]
     assert offsets_against(np.array([5.0, 5.0]), 30.0).tolist() == [30.0, 0.0]      # a tie: the first first

@@ -15,15 +15,15 @@ at least (m − i)Δ, so a_(i) ≤ T − (m − i)Δ and every landing is by T. 
 :mod:`..plan_builder` lands them so, a fixed wing's hold whole turns of its circle and the rest of a turn on
 the ground before take-off.)
 
-**Bounding (eqs. 54–55).** Any plan whose m landings are Δ apart and by T lands any k of its UAVs in k
+**Bounding (eqs. 54–55, 57).** Any plan whose m landings are Δ apart and by T lands any k of its UAVs in k
 distinct slots, the latest by T, so their landings add up to at most k·T − Δ·k(k − 1)/2. Hence for every set
 S of its launched UAVs, with the shift (|S| − 1)Δ that keeps the right-hand side non-negative:
 
     Σ_{k ∈ S} (d_k + f_k − T + (|S| − 1)Δ) ≤ Δ·|S|(|S| − 1)/2.                                  (eq. 54)
 
-The set of all m UAVs gives Σ_k (d_k + f_k) ≤ m·T − Δ·m(m − 1)/2; the route LP of :mod:`.route_bound` starts
-from that row and cuts in, for each size, the set whose row its point breaks most (the UAVs of its largest
-terms: :meth:`.route_bound.SpacingRows.violated`).
+The set of all m UAVs gives Σ_k (d_k + f_k) ≤ m·T − Δ·m(m − 1)/2. The route LP of :mod:`.route_bound` is
+stronger: it assigns each UAV the landing position it lands in, the j-th by T − (m − 1 − j)Δ (eq. 57), which
+implies every row of eq. 54.
 
 The UAV landing i-th has f_k ≤ min(L_k, T − d_k − (m − i)Δ), so the flight m UAVs can fly by T is at
 most the largest Σ_k min(L_k, T − d_k − o_a(k)) over the assignments a handing out the offsets 0, Δ, …,

@@ -50,26 +50,26 @@ as the time allows). The answer is the larger of the two bounds, so it is never 
 generation, Wentges smoothing, walks kept from earlier trials) changes the speed only: no step of the
 proof depends on them.
 
-**Landing slots.** With a landing interval Δ (:mod:`.landing`) the caps use d_k without its landing
-offset and P(T) gets the rows of eq. 54, Σ_{k, ω} λ_kω (δ·u_ω + d_k − T + jΔ) ≤ Δ·j(j + 1)/2 for
-j = 1 … M − 1 (δ·u_ω ≤ f_ω, so a plan's point still satisfies them). With their duals ρ_j ≥ 0 (ρ_j = −y_j,
-the rows' duals y_j ≤ 0), the dual above gains −Σ_j ρ_j·Δ·j(j + 1)/2 and a walk's prize loses
-Σ_j ρ_j (δ·u_ω + d_k − T + jΔ), so for any π ≤ 1 and ρ ≥ 0
+**Landing slots (eq. 57).** With a landing interval Δ (:mod:`.landing`) the caps use d_k without its
+landing offset, and the LP is solved for each count m of UAVs apart (the count bound B(m) of :mod:`.bounds`
+skips those it already rules out). A plan of m UAVs lands them Δ apart and the last by T, so its j-th
+landing (j = 0 … m − 1 in landing order) is by T − (m − 1 − j)Δ, and the UAV landing j-th flies at most
 
-    Σ_r π_r − Σ_k max(0, price_k(π, ρ)) − Σ_j ρ_j·Δ·j(j + 1)/2 > 0   ⇒   V > T,
+    c_kj(T) = min(L_k, T − d_k − (m − 1 − j)Δ).                                              (eq. 57)
 
-price_k(π, ρ) = max_ω (Σ_r a_rω π_r − ρ̄·δ·u_ω) − Σ_j ρ_j (d_k − T + jΔ) with ρ̄ = Σ_j ρ_j: the same DP table,
-each walk of u units read with −ρ̄·δ·u. Ω_k and the monotony in T are unchanged, so is the search.
+A plan is then an assignment of its m slots to the m landing positions with one tour each: columns
+(k, j, ω) for the walks ω ∈ Ω_kj(T) of slot k within c_kj(T), every row covered once, every slot and every
+position exactly once (Σ_{j, ω} λ_kjω + v_k = 1 and Σ_{k, ω} λ_kjω + w_j = 1, with artificials v, w ≥ 0 in
+the phase-one objective). The landing order is the LP's to choose: any assignment the plan lands in is a
+0/1 point. Summed over any set S of slots, the positions give Σ_{k ∈ S} (d_k + f_k) ≤ |S|·T − Δ|S|(|S| − 1)/2,
+every row of eq. 54, so this LP is at least as strong as those rows. The duals μ_k, η_j ≤ 1 of the slot and
+position rows are free below, and the dual constraint of column (k, j, ω) is Σ_r a_rω π_r + μ_k + η_j ≤ 0, so
+for any π ≤ 1 and η ≤ 1, μ_k = min(1, −max_j (price_kj(π) + η_j)) is feasible and
 
-A fractional count of UAVs would pay the spacing of the convex hull of m(m − 1)/2 only, so with landing
-slots the LP is solved for each count m apart (the count bound B(m) of :mod:`.bounds` skips those it already
-rules out): slots 1 … m each fly exactly one walk (Σ_ω λ_kω + v_k = 1 with an artificial v_k ≥ 0 in the
-phase-one objective; its dual μ_k ≤ 1 is free below), and eq. 54 is the row j = m − 1. Then
-μ_k = min(1, −price_k) and
+    Σ_r π_r + Σ_j η_j + Σ_{k ≤ m} min(1, −max_j (price_kj(π) + η_j)) > 0   ⇒   no plan of m UAVs has V ≤ T,
 
-    Σ_r π_r + Σ_{k ≤ m} min(1, −price_k(π, ρ)) − ρ·Δ·m(m − 1)/2 > 0   ⇒   no plan of m UAVs has V ≤ T,
-
-and V ≥ min_m (the highest T so proven for m): every plan launches some m.
+with price_kj(π) the best prize within ⌊c_kj(T)/δ⌋ units: one DP table per times class serves every position.
+Each c_kj grows with T, so the monotony in T, and the search, are unchanged. Then V ≥ min_m (the highest T so proven for m): every plan launches some m.
 
 Pure numpy plus highspy (no pulp); without highspy the combinatorial bound is returned as it is.
 """
@@ -118,8 +118,6 @@ SMOOTHING = 0.5
 """Weight of the best duals so far in the duals priced (Wentges smoothing: fewer rounds; any π is valid
 for the certificate, so this changes the speed only)."""
 _FLOOR = 1e-9
-CUT_SLACK_S = 1e-3
-"""Seconds by which a point must break a row of eq. 54 for the row to be cut in."""
 """Relative amount taken off t/δ before flooring, so that rounding never turns a unit up."""
 
 
@@ -190,15 +188,14 @@ class Pricer:
             best[taus + pad] = rows
         return (best,)
 
-    def walks(self, tables: tuple[np.ndarray, ...], cap_units: int, prize: np.ndarray, per_unit: float = 0.0):
+    def walks(self, tables: tuple[np.ndarray, ...], cap_units: int,
+              prize: np.ndarray) -> tuple[float, list[tuple[float, tuple[int, ...], int]]]:
         """(price, [(prize, passes in flight order, units)] of the best walks by distinct last pass)
-        within ``cap_units``, each walk's prize less ``per_unit`` for each of its units."""
+        within ``cap_units``."""
         best, ends = tables[0], cap_units - self.home
         found = []
         for p in np.nonzero(ends >= 0)[0]:
             column = best[self.pad:self.pad + ends[p] + 1, p]
-            if per_unit:
-                column = column - per_unit * (np.arange(len(column)) + self.home[p])
             tau = int(np.argmax(column))
             if isfinite(column[tau]):
                 found.append((float(column[tau]), tau, int(p)))
@@ -207,6 +204,13 @@ class Pricer:
         kept = found[:COLUMNS_PER_SLOT]
         return price, [(value, self.walk(tables, tau, p, prize), tau + int(self.home[p]))
                        for value, tau, p in kept]
+
+    def prices(self, tables: tuple[np.ndarray, ...], caps: np.ndarray) -> np.ndarray:
+        """(len(caps),) the best prize of a walk within each of these caps in units (−inf: none)."""
+        best = np.maximum.accumulate(tables[0][self.pad:], axis=0)             # best within τ units
+        ends = np.asarray(caps)[:, None] - self.home[None, :]
+        read = best[np.clip(ends, 0, self.limit), np.arange(len(self.home))[None, :]]
+        return np.where(ends >= 0, read, -inf).max(axis=1, initial=-inf)
 
     def trace(self, tables: tuple[np.ndarray, ...], tau: int, p: int, prize: np.ndarray,
               rows: int) -> np.ndarray:
@@ -293,138 +297,59 @@ class PricingStopped(Exception):
     """The caller asked to stop, or the time is up."""
 
 
-class SpacingRows:
-    """The rows of eq. 54 at one trial T for m UAVs that all fly: row i, of the set S_i of slots, reads
-    Σ_{k ∈ S_i} Σ_ω λ_kω (δ_k·u_ω + d_k − T + (|S_i| − 1)Δ) ≤ Δ·|S_i|(|S_i| − 1)/2. The first is all m slots;
-    :meth:`violated` finds the others a point of the master breaks."""
-
-    def __init__(self, interval_s: float, unit_s: np.ndarray, base_s: np.ndarray):
-        self.interval_s = interval_s
-        self.unit_s = unit_s
-        """(m,) δ of each slot's grid."""
-        self.base_s = base_s
-        """(m,) d_k − T."""
-        self.members: list[np.ndarray] = [np.ones(len(base_s), dtype=bool)]
-        """(m,) per row, the slots of its set."""
-
-    @classmethod
-    def at(cls, instance: RoutingInstance, slots: list[int], unit_s: list[float],
-           trial: float) -> SpacingRows:
-        return cls(counted_interval(instance.landing_interval_s), np.array(unit_s),
-                   instance.takeoff_delays[slots] - trial)
-
-    @property
-    def count(self) -> int:
-        return len(self.members)
-
-    def shift(self, members: np.ndarray) -> float:
-        """(|S| − 1)Δ of the row of this set."""
-        return float(members.sum() - 1) * self.interval_s
-
-    def most(self) -> np.ndarray:
-        """(rows,) Δ·|S|(|S| − 1)/2 of each row."""
-        sizes = np.array([members.sum() for members in self.members], dtype=float)
-        return self.interval_s * sizes * (sizes - 1) / 2
-
-    def coefficients(self, slot: int, units: int) -> np.ndarray:
-        """(rows,) a walk's coefficient in each row: δ·u + d_k − T + shift in the rows of its slot, else 0."""
-        landing = float(self.unit_s[slot] * units + self.base_s[slot])
-        return np.array([landing + self.shift(members) if members[slot] else 0.0 for members in self.members])
-
-    def charge(self, slot: int, rho: np.ndarray) -> tuple[float, float]:
-        """What the duals ρ take off a walk of ``slot``'s prize: ρ̄·δ per unit (ρ̄ over its rows), and
-        Σ_i ρ_i (d_k − T + shift_i)."""
-        inside = np.array([members[slot] for members in self.members])
-        shifts = np.array([self.shift(members) for members in self.members])
-        return (float(rho[inside].sum() * self.unit_s[slot]),
-                float(rho[inside] @ (self.base_s[slot] + shifts[inside])))
-
-    def violated(self, landing: np.ndarray, flying: np.ndarray) -> list[np.ndarray]:
-        """The sets, one per size, whose row a point breaks: ``landing`` (m,) Σ_ω λ_kω (δu_ω + d_k − T) and
-        ``flying`` Σ_ω λ_kω per slot; the worst set of each size is the slots of its largest terms."""
-        found = []
-        for size in range(2, len(landing) + 1):
-            terms = landing + (size - 1) * self.interval_s * flying
-            members = np.zeros(len(landing), dtype=bool)
-            members[np.argsort(-terms, kind="stable")[:size]] = True
-            most = self.interval_s * size * (size - 1) / 2
-            if terms[members].sum() > most + CUT_SLACK_S and \
-                    not any(np.array_equal(members, known) for known in self.members):
-                found.append(members)
-        return found
-
-
 class RestrictedMaster:
     """The restricted phase-one master at one T: rows r = 0 … R − 1 (covered once), then one row per slot
-    (at most one walk; with ``exact`` exactly one), then the rows of eq. 54 when ``spacing`` is given (more
-    are cut in as :meth:`cut` finds them); the columns u_r first, then (``exact``) one artificial per slot
-    row, then the walks found."""
+    (at most one walk; with ``exact`` exactly one), then with ``positions`` (eq. 57) one row per landing
+    position (exactly one walk); the columns u_r first, then (``exact``) one artificial per slot row and one
+    per position row, then the walks found, each at every position whose cap its units fit."""
 
-    def __init__(self, rows: int, slots: int, spacing: SpacingRows | None = None, exact: bool = False):
+    def __init__(self, rows: int, slots: int, exact: bool = False, positions: list[list[int]] | None = None):
         # mypy narrowing, not a check: route_bound_details returns before a master is made without highspy
         assert highspy is not None  # nosec B101
         self.rows, self.slots, self.highs, self.unbounded = rows, slots, highspy.Highs(), highspy.kHighsInf
-        self.spacing = spacing
-        self.walks: list[tuple[int, int]] = []
-        """(slot, units) of each walk, in column order."""
+        self.positions = positions
+        """Per slot, ⌊c_kj/δ⌋ of each landing position j (eq. 57); None: no positions."""
+        self.position_count = 0 if positions is None else len(positions[0])
         self.highs.setOptionValue("output_flag", False)
         none_i, none_v = np.empty(0, dtype=np.int32), np.empty(0)
         for _ in range(rows):
             self.highs.addRow(1.0, 1.0, 0, none_i, none_v)
         for _ in range(slots):
             self.highs.addRow(1.0 if exact else -self.unbounded, 1.0, 0, none_i, none_v)
-        for most in [] if spacing is None else spacing.most():
-            self.highs.addRow(-self.unbounded, float(most), 0, none_i, none_v)
-        self.first_walk = rows + (slots if exact else 0)
+        for _ in range(self.position_count):
+            self.highs.addRow(1.0, 1.0, 0, none_i, none_v)
+        self.first_walk = rows + (slots if exact else 0) + self.position_count
         for r in range(self.first_walk):
             self.highs.addCol(1.0, 0.0, self.unbounded, 1, np.array([r], dtype=np.int32), np.ones(1))
-        self.columns = 0
 
     def add(self, slot: int, visits: np.ndarray, units: int = 0) -> None:
-        """A walk of ``slot`` flying these rows in ``units`` (its part in the rows of eq. 54, if any)."""
+        """A walk of ``slot`` flying these rows in ``units`` (at each position it fits, with positions)."""
         where = np.nonzero(visits)[0]
         index, values = np.append(where, self.rows + slot), np.append(visits[where], 1.0)
-        if self.spacing is not None:
-            coefficients = self.spacing.coefficients(slot, units)
-            inside = np.nonzero(coefficients)[0]
-            index = np.concatenate((index, self.rows + self.slots + inside))
-            values = np.concatenate((values, coefficients[inside]))
-        self.highs.addCol(0.0, 0.0, self.unbounded, len(index), index.astype(np.int32), values)
-        self.walks.append((slot, units))
-        self.columns += 1
+        if self.positions is None:
+            self._add_column(index, values)
+            return
+        for j, cap in enumerate(self.positions[slot]):
+            if units <= cap:
+                self._add_column(np.append(index, self.rows + self.slots + j), np.append(values, 1.0))
 
-    def cut(self) -> bool:
-        """After :meth:`solve`: add the rows of eq. 54 its point breaks; True if there were any."""
-        if self.spacing is None:
-            return False
-        values = self.walk_values()
-        landing, flying = np.zeros(self.slots), np.zeros(self.slots)
-        for value, (slot, units) in zip(values, self.walks):
-            landing[slot] += value * (self.spacing.unit_s[slot] * units + self.spacing.base_s[slot])
-            flying[slot] += value
-        found = self.spacing.violated(landing, flying)
-        for members in found:
-            self.spacing.members.append(members)
-            column = np.array([self.spacing.coefficients(slot, units)[-1] for slot, units in self.walks])
-            where = np.nonzero(column)[0]
-            self.highs.addRow(-self.unbounded, float(self.spacing.most()[-1]), len(where),
-                              (where + self.first_walk).astype(np.int32), column[where])
-        return bool(found)
+    def _add_column(self, index: np.ndarray, values: np.ndarray) -> None:
+        self.highs.addCol(0.0, 0.0, self.unbounded, len(index), index.astype(np.int32), values)
 
     def dual_point(self, duals: np.ndarray) -> np.ndarray:
-        """The certificate's point nearest the master's duals: π_r = min(y_r, 1), then ρ_i = max(0, −y_i) of
-        the rows of eq. 54."""
+        """The certificate's point nearest the master's duals: π_r = min(y_r, 1), then η_j = min(y_j, 1) of
+        the position rows."""
         return np.concatenate((np.minimum(duals[:self.rows], 1.0),
-                               np.maximum(-duals[self.rows + self.slots:], 0.0)))
+                               np.minimum(duals[self.rows + self.slots:], 1.0)))
 
     def solve(self) -> tuple[float, np.ndarray]:
-        """The restricted optimum Σ u_r and the row duals (HiGHS: reduced cost = c − Aᵀy)."""
+        """The restricted optimum of the artificials and the row duals (HiGHS: reduced cost = c − Aᵀy)."""
         self.highs.run()
         duals = np.array(self.highs.getSolution().row_dual)
         return float(self.highs.getInfo().objective_function_value), duals
 
     def walk_values(self) -> np.ndarray:
-        """λ of the walks, in the order they were added (after :meth:`solve`)."""
+        """λ of the walk columns, in the order they were added (after :meth:`solve`)."""
         return np.array(self.highs.getSolution().col_value)[self.first_walk:]
 
 
@@ -450,12 +375,8 @@ def generate_columns(master: RestrictedMaster, price: PriceAt, stop: Callable[[]
             raise PricingStopped()
         restricted, duals = master.solve()
         if restricted <= CERTIFY:
-            if master.cut():
-                continue
             return POINT
         prize = master.dual_point(duals)
-        if center is not None and len(center) < len(prize):         # rows cut in since: their ρ was 0
-            center = np.concatenate((center, np.zeros(len(prize) - len(center))))
         points = [prize] if center is None else [SMOOTHING * center + (1 - SMOOTHING) * prize, prize]
         for point in points:                      # smoothed duals first; the master's own if they add none
             value, walks = price(point, prize, duals)
@@ -622,29 +543,29 @@ class WalkSearch:
         return [floor(cap / self.pricers[leader][1] * (1 + _FLOOR)) if leader in self.pricers and cap > 0
                 else -1 for cap, leader in zip(caps, self.leader)]
 
-    def spacing_at(self, trial: float, count: int | None) -> SpacingRows | None:
-        """The rows of eq. 54 at T = ``trial`` for exactly ``count`` UAVs (they hold only when every slot
-        flies), when the instance has a landing interval; else None."""
-        if count is None or count < 2 or counted_interval(self.instance.landing_interval_s) <= 0:
+    def position_units(self, trial: float, count: int | None) -> list[list[int]] | None:
+        """Per slot index of a plan of exactly ``count`` UAVs, ⌊c_kj(T)/δ⌋ of each landing position j (eq. 57)
+        at T = ``trial``, when the instance has a landing interval; else None."""
+        interval = counted_interval(self.instance.landing_interval_s)
+        if count is None or count < 2 or interval <= 0:
             return None
-        unit_s = [self.pricers[leader][1] if leader in self.pricers else 0.0
-                  for leader in self.leader[:count]]
-        return SpacingRows.at(self.instance, self.slots[:count], unit_s, trial)
+        by_position = [self.cap_units(trial - (count - 1 - j) * interval)[:count] for j in range(count)]
+        return [list(caps) for caps in zip(*by_position)]
 
     def certified(self, trial: float, count: int | None = None) -> bool:
         """Whether the certificate of the module docstring proves V > ``trial``; with ``count``, for the
         plans of exactly that many UAVs."""
         exact = count is not None
         used_slots = len(self.slots) if count is None else count
-        units, spacing = self.cap_units(trial)[:used_slots], self.spacing_at(trial, count)
-        master = RestrictedMaster(self.rows, used_slots, spacing, exact)
+        units, positions = self.cap_units(trial)[:used_slots], self.position_units(trial, count)
+        master = RestrictedMaster(self.rows, used_slots, exact, positions)
         for index, _, visits, used in self.pool:
             if index < used_slots and used <= units[index]:
                 master.add(index, visits, used)
 
         def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
             return price_walks(self.pricers, self.leader[:used_slots], units, point, prize, duals, self.stop,
-                               spacing, exact)
+                               exact, positions)
 
         def keep(walks: Walks) -> None:
             self.pool += walks
@@ -655,32 +576,33 @@ class WalkSearch:
 
 def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], units: list[int],
                 point: np.ndarray, prize: np.ndarray, duals: np.ndarray, stop: Callable[[], bool],
-                spacing: SpacingRows | None = None, exact: bool = False) -> tuple[float, Walks]:
-    """The certificate's value Σ π − Σ max(0, price_k) (− Σ ρ_j·Δ·j(j + 1)/2 with ``spacing``; with
-    ``exact``, every slot flying, − Σ max(−1, price_k)) at the point ``point`` = (π, ρ), and the walks best
-    there of positive reduced cost at the master's duals (its point ``prize``, ``duals``): (slot index,
-    passes, visits, units). ``pricers`` by times class (its leader slot), ``leaders`` and ``units``
-    (⌊c_k/δ⌋, −1 for none) per slot index."""
-    rows = len(point) if spacing is None else len(point) - spacing.count
-    pi, rho, master_rho = point[:rows], point[rows:], prize[rows:]
-    value, found = float(pi.sum()), []
-    if spacing is not None:
-        value -= float(rho @ spacing.most())
+                exact: bool = False, positions: list[list[int]] | None = None) -> tuple[float, Walks]:
+    """The certificate's value Σ π − Σ max(0, price_k) (with ``exact``, every slot flying,
+    − Σ max(−1, price_k); with ``positions`` (eq. 57), Σ π + Σ η − Σ max(−1, max_j (price_kj + η_j))) at the
+    point ``point`` = (π, η), and the walks best there of positive reduced cost at the master's duals (its
+    point ``prize``, ``duals``): (slot index, passes, visits, units). ``pricers`` by times class (its leader
+    slot), ``leaders`` and ``units`` (⌊c_k/δ⌋, −1 for none) per slot index, ``positions`` per slot index each
+    position's units."""
+    rows = len(point) - (0 if positions is None else len(positions[0]))
+    pi, eta, master_eta = point[:rows], point[rows:], duals[rows + len(units):]
+    value, found = float(pi.sum() + eta.sum()), []
     per_pass = np.repeat(pi, 2)
     tables = {leader: pricer.table(per_pass, stop) for leader, (pricer, _) in pricers.items()}
-    least = -1.0 if exact else 0.0               # the largest −μ_k may be: 1 with a slot that must fly
+    least = -1.0 if exact or positions is not None else 0.0     # the largest −μ_k: 1 if the slot must fly
     for index, (cap_units, leader) in enumerate(zip(units, leaders)):
         if cap_units < 0:
             value -= least
             continue
-        per_unit, once = (0.0, 0.0) if spacing is None else spacing.charge(index, rho)
-        price, walks = pricers[leader][0].walks(tables[leader], cap_units, per_pass, per_unit)
-        value -= max(least, price - once)
+        pricer = pricers[leader][0]
+        caps = np.array([cap_units] if positions is None else positions[index])
+        gains = pricer.prices(tables[leader], caps) + (0.0 if positions is None else eta)
+        value -= max(least, float(gains.max()))
+        _, walks = pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass)
         for _, passes, used in walks:
             visits = visits_of(passes, rows)
             reduced = float(visits @ prize[:rows]) + duals[rows + index]
-            if spacing is not None:
-                reduced -= float(master_rho @ spacing.coefficients(index, used))
+            if positions is not None:
+                reduced += float(master_eta[caps >= used].max(initial=-inf))
             if reduced > CERTIFY:
                 found.append((index, passes, visits, used))
     return value, found

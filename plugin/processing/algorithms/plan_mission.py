@@ -87,7 +87,7 @@ class PlanMissionAlgorithm(UavAlgorithm):
         "UAV's rows with its neighbours' and solves a model in which each row is one cluster with a "
         "direction choice, or searches on. It plans for the landing slots (the k-th UAV launched lands "
         "by the mission time less (k − 1)·LANDING_INTERVAL, eq. 53) and its bound counts them for any "
-        "landing order (eqs. 54–55); conflict delays, and the landings of several sorties, come after the "
+        "landing order (eqs. 55, 57); conflict delays, and the landings of several sorties, come after the "
         "routing, so the gap then includes what they cost. Paper solves "
         "eqs. 5–16 as published. Several sorties per UAV "
         "(issue 17, eqs. 29–39, 50–51 in the README): each sortie a tour within the battery (eq. 29), a "
