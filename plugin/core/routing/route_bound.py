@@ -68,8 +68,9 @@ for any π ≤ 1 and η ≤ 1, μ_k = min(1, −max_j (price_kj(π) + η_j)) is 
 
     Σ_r π_r + Σ_j η_j + Σ_{k ≤ m} min(1, −max_j (price_kj(π) + η_j)) > 0   ⇒   no plan of m UAVs has V ≤ T,
 
-with price_kj(π) the best prize within ⌊c_kj(T)/δ⌋ units: one DP table per times class serves every position.
-Each c_kj grows with T, so the monotony in T, and the search, are unchanged. Then V ≥ min_m (the highest T so proven for m): every plan launches some m.
+with price_kj(π) the best prize within ⌊c_kj(T)/δ⌋ units: one DP table per times class serves every
+position. Each c_kj grows with T, so the monotony in T, and the search, are unchanged. Then
+V ≥ min_m (the highest T so proven for m): every plan launches some m.
 
 Pure numpy plus highspy (no pulp); without highspy the combinatorial bound is returned as it is.
 """
