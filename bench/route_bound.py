@@ -284,7 +284,7 @@ def write_turn(limit: float, heuristic_s: float, pipeline_s: float | None) -> No
              "descent), batteries raised by the *battery ×* factor where blocks of rows did not fit; "
              "survey-40x7, the sample field's 40 rows with at most 7 identical UAVs; survey-40x7-slots, "
              "the same with take-offs and landings 30 s apart (planmission's defaults), its V the routing's "
-             "with the landing offsets of eq. 53, its bounds the spaced mission's (eqs. 54–55).", "",
+             "with the landing offsets of eq. 53, its bounds the spaced mission's (eqs. 55, 57).", "",
              "## Headline", "", *(target_lines(pipeline_s) if pipeline_s else []),
              f"- gap to the best known V, today's combinatorial bound: median {median(comb_gaps):.2%}, max "
              f"{max(comb_gaps):.2%}; route bound: median {median(route_gaps):.2%}, max "

@@ -24,7 +24,7 @@ clock and no random numbers.
 - **survey-40x7-slots**: survey-40x7 with planmission's default spacing, take-offs and landings 30 s apart
   (``LAUNCH_INTERVAL``, ``LANDING_INTERVAL``) as the planner hands them to the routing: eq. 26's delays
   plus the landing offsets k·30 s of eq. 53 (routing/landing.py). Its V is the routing's (offset delays),
-  its bound the spaced mission's (eqs. 54–55).
+  its bound the spaced mission's (eqs. 55, 57).
 """
 from __future__ import annotations
 
