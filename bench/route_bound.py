@@ -88,7 +88,7 @@ def bounded(record: dict, best: float, limit: float) -> None:
     started = time.monotonic()
     details = route_bound_details(instance, best, until=started + limit)
     record.update(best=best, comb=comb, comb_s=comb_s, route=details.bound,
-                  route_s=time.monotonic() - started, details=details)
+                  route_s=time.monotonic() - started, details=details, limit=limit)
 
 
 def pipeline(record: dict, seconds: float) -> None:
@@ -247,7 +247,8 @@ def target_lines(pipeline_s: float) -> list[str]:
     runs = [r for r in RECORDS if "pipe" in r]
     sized = [r for r in runs if r["rows"] <= TARGET_ROWS and r["uavs"] <= TARGET_UAVS]
     met = [r for r in sized if r["pipe"][2] is not None and r["pipe"][2] <= TARGET_GAP + 1e-12]
-    missed = [f"{r['name']} {fmt_gap(r['pipe'][2])}" for r in sized if r not in met]
+    missed = [f"{r['name']} {fmt_gap(r['pipe'][2])} ({lp_reason(r)})"
+              for r in sized if r not in met]
     beyond = [f"{r['name']} ({r['rows']} rows × {r['uavs']}: {fmt_gap(r['pipe'][2])})" for r in runs
               if r not in sized]
     survey = [r for r in runs if r["name"] == "survey-40x7"]
@@ -259,11 +260,21 @@ def target_lines(pipeline_s: float) -> list[str]:
         proven = r["pipe_status"] == "optimal"
         lines.append(f"- **Target 2**, 40 rows × 7 UAVs proven optimal at {pipeline_s:g} s: "
                      f"{'met' if proven else 'not met'} on survey-40x7 (status {r['pipe_status']}, gap "
-                     f"{fmt_gap(r['pipe'][2])}, {r['pipe_uavs']} UAVs launched).")
+                     f"{fmt_gap(r['pipe'][2])}, {r['pipe_uavs']} UAVs launched"
+                     + ("" if proven else f"; {lp_reason(r)}") + ").")
     over = [f"{r['name']} {r['pipe'][3]:.1f} s" for r in runs if r["pipe"][3] > pipeline_s + 1.0]
     lines.append(f"- pipeline wall time over its {pipeline_s:g} s limit by more than 1 s: "
                  + (", ".join(over) if over else "none"))
     return lines
+
+
+def lp_reason(record: dict) -> str:
+    """Why the proof stops where it does: the route LP's own gap to the best plan, and whether its
+    bisection ended (then the relaxation, not the time, is the limit)."""
+    short = fmt_gap(gap(record["best"], record["route"]))
+    if record["details"].complete:
+        return f"the route LP alone ended {short} below the best plan: the relaxation, not the time, stops it"
+    return f"the route LP alone stopped at its {record['limit']:g} s limit {short} below the best plan"
 
 
 def fmt_gap(value: float | None) -> str:
