@@ -41,7 +41,7 @@ objective is still unproven.
 
 Landing slots (:attr:`.instance.RoutingInstance.spaced`, :mod:`.landing`): every stage plans with the
 delays that hold the landing offsets (eq. 53), but only the bounds that count the landings themselves
-(eqs. 54–55: stages 1 and 5) prove anything about the spaced mission. An exact stage's optimum (2, 4, the
+(eqs. 55 and 57: stages 1 and 5) prove anything about the spaced mission. An exact stage's optimum (2, 4, the
 MILP's) then only makes its plan the best one and stops the search for a better one; its bound is not used,
 the branch-and-price does not run, and "optimal" is said only where the best plan meets those bounds.
 """
