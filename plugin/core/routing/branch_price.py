@@ -226,8 +226,7 @@ def _node_flows(search: WalkSearch, node: Branching, units: list[int],
     pricers = search.pricers_with(node.edit)
     master = RestrictedMaster(search.rows, len(search.slots))
     columns = [walk for walk in search.pool if walk[3] <= units[walk[0]] and node.allows(walk[1])]
-    for index, _, visits, _ in columns:
-        master.add(index, visits)
+    master.add(columns)
 
     def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
         return price_walks(pricers, search.leader, units, point, prize, duals, stop)

@@ -59,18 +59,26 @@ landing (j = 0 … m − 1 in landing order) is by T − (m − 1 − j)Δ, and 
 
 A plan is then an assignment of its m slots to the m landing positions with one tour each: columns
 (k, j, ω) for the walks ω ∈ Ω_kj(T) of slot k within c_kj(T), every row covered once, every slot and every
-position exactly once (Σ_{j, ω} λ_kjω + v_k = 1 and Σ_{k, ω} λ_kjω + w_j = 1, with artificials v, w ≥ 0 in
-the phase-one objective). The landing order is the LP's to choose: any assignment the plan lands in is a
-0/1 point. Summed over any set S of slots, the positions give Σ_{k ∈ S} (d_k + f_k) ≤ |S|·T − Δ|S|(|S| − 1)/2,
-every row of eq. 54, so this LP is at least as strong as those rows. The duals μ_k, η_j ≤ 1 of the slot and
-position rows are free below, and the dual constraint of column (k, j, ω) is Σ_r a_rω π_r + μ_k + η_j ≤ 0, so
-for any π ≤ 1 and η ≤ 1, μ_k = min(1, −max_j (price_kj(π) + η_j)) is feasible and
+position exactly once. The landing order is the LP's to choose: any assignment the plan lands in is a 0/1
+point. Summed over any set S of slots, the positions give Σ_{k ∈ S} (d_k + f_k) ≤ |S|·T − Δ|S|(|S| − 1)/2,
+every row of eq. 54, so this LP is at least as strong as those rows.
 
-    Σ_r π_r + Σ_j η_j + Σ_{k ≤ m} min(1, −max_j (price_kj(π) + η_j)) > 0   ⇒   no plan of m UAVs has V ≤ T,
+The caps rise with j, so a walk fits the positions j ≥ e(ω), its earliest, a suffix. By Hall's theorem
+(max-flow min-cut, for a fractional point as well) the walks' weights can be spread over the positions, each
+filled once, exactly when Σ_ω λ_ω = m and, for t = 1 … m − 1, at most m − t of the weight lands no earlier
+than position t:  Σ_{ω: e(ω) ≥ t} λ_ω ≤ m − t  (the walks of any set fit the positions from the least e
+among them on). The master holds these m − 1 rows, one column per walk, instead of a column per walk and
+position: the same LP. Its phase one is ``min Σ_r u_r + Σ_k v_k`` with the slot rows Σ_ω λ_kω + v_k = 1.
+The duals μ_k ≤ 1 of the slot rows are free below, ζ_t ≤ 0 those of Hall's rows, and the dual constraint
+of a walk of slot k is Σ_r a_rω π_r + μ_k + Z_e(ω) ≤ 0 with Z_j = ζ_1 + … + ζ_j (Z_0 = 0). Z falls with
+j, and a walk within c_kj has e(ω) ≤ j, so max_ω (Σ_r a_rω π_r + Z_e(ω)) = max_j (price_kj(π) + Z_j) with
+price_kj(π) the best prize within ⌊c_kj(T)/δ⌋ units: one DP table per times class serves every position.
+Then μ_k = min(1, −max_j (price_kj(π) + Z_j)) is feasible for any π ≤ 1 and ζ ≤ 0, and
 
-with price_kj(π) the best prize within ⌊c_kj(T)/δ⌋ units: one DP table per times class serves every
-position. Each c_kj grows with T, so the monotony in T, and the search, are unchanged. Then
-V ≥ min_m (the highest T so proven for m): every plan launches some m.
+    Σ_r π_r + Σ_t (m − t)·ζ_t + Σ_{k ≤ m} min(1, −max_j (price_kj(π) + Z_j)) > 0  ⇒  no plan of m UAVs, V ≤ T.
+
+Each c_kj grows with T, so the monotony in T, and the search, are unchanged. Then V ≥ min_m (the highest T
+so proven for m): every plan launches some m.
 
 Pure numpy plus highspy (no pulp); without highspy the combinatorial bound is returned as it is.
 """
@@ -294,54 +302,69 @@ def visits_of(passes: tuple[int, ...], rows: int) -> np.ndarray:
     return np.bincount(np.asarray(passes, dtype=np.int64) // 2, minlength=rows).astype(float)
 
 
+def earliest(caps: list[int], units: int) -> int:
+    """The first landing position j whose cap (⌊c_kj/δ⌋, rising with j) ``units`` fit; len(caps) if none."""
+    return int(np.searchsorted(np.asarray(caps), units, side="left"))
+
+
 class PricingStopped(Exception):
     """The caller asked to stop, or the time is up."""
 
 
+Walks = list[tuple[int, tuple[int, ...], np.ndarray, int]]
+"""Walks found: (slot index, passes in flight order, visits per row, units)."""
+
+
 class RestrictedMaster:
     """The restricted phase-one master at one T: rows r = 0 … R − 1 (covered once), then one row per slot
-    (at most one walk; with ``exact`` exactly one), then with ``positions`` (eq. 57) one row per landing
-    position (exactly one walk); the columns u_r first, then (``exact``) one artificial per slot row and one
-    per position row, then the walks found, each at every position whose cap its units fit."""
+    (at most one walk; with ``exact`` exactly one), then with ``positions`` (eq. 57) the rows t = 1 … m − 1
+    of Hall's condition (at most m − t walks land no earlier than position t); the columns u_r first, then
+    (``exact``) one artificial per slot row, then the walks found."""
 
     def __init__(self, rows: int, slots: int, exact: bool = False, positions: list[list[int]] | None = None):
         # mypy narrowing, not a check: route_bound_details returns before a master is made without highspy
         assert highspy is not None  # nosec B101
         self.rows, self.slots, self.highs, self.unbounded = rows, slots, highspy.Highs(), highspy.kHighsInf
         self.positions = positions
-        """Per slot, ⌊c_kj/δ⌋ of each landing position j (eq. 57); None: no positions."""
-        self.position_count = 0 if positions is None else len(positions[0])
+        """Per slot, ⌊c_kj/δ⌋ of each landing position j (eq. 57), rising with j; None: no positions."""
+        exact = exact or positions is not None          # a plan of m UAVs fills every position
         self.highs.setOptionValue("output_flag", False)
         none_i, none_v = np.empty(0, dtype=np.int32), np.empty(0)
         for _ in range(rows):
             self.highs.addRow(1.0, 1.0, 0, none_i, none_v)
         for _ in range(slots):
             self.highs.addRow(1.0 if exact else -self.unbounded, 1.0, 0, none_i, none_v)
-        for _ in range(self.position_count):
-            self.highs.addRow(1.0, 1.0, 0, none_i, none_v)
-        self.first_walk = rows + (slots if exact else 0) + self.position_count
+        for late in range(1, 0 if positions is None else slots):
+            self.highs.addRow(-self.unbounded, float(slots - late), 0, none_i, none_v)
+        self.first_walk = rows + (slots if exact else 0)
         for r in range(self.first_walk):
             self.highs.addCol(1.0, 0.0, self.unbounded, 1, np.array([r], dtype=np.int32), np.ones(1))
 
-    def add(self, slot: int, visits: np.ndarray, units: int = 0) -> None:
-        """A walk of ``slot`` flying these rows in ``units`` (at each position it fits, with positions)."""
-        where = np.nonzero(visits)[0]
-        index, values = np.append(where, self.rows + slot), np.append(visits[where], 1.0)
-        if self.positions is None:
-            self._add_column(index, values)
-            return
-        for j, cap in enumerate(self.positions[slot]):
-            if units <= cap:
-                self._add_column(np.append(index, self.rows + self.slots + j), np.append(values, 1.0))
-
-    def _add_column(self, index: np.ndarray, values: np.ndarray) -> None:
-        self.highs.addCol(0.0, 0.0, self.unbounded, len(index), index.astype(np.int32), values)
+    def add(self, walks: Walks) -> None:
+        """These walks (slot index, passes, visits per row, units), one column each, in one call to HiGHS."""
+        starts, indices, values = [], [], []
+        filled = 0
+        for slot, _, visits, units in walks:
+            where = np.nonzero(visits)[0]
+            first_late = self.rows + self.slots
+            late = [] if self.positions is None else \
+                range(first_late, first_late + earliest(self.positions[slot], units))
+            index = np.concatenate((where, [self.rows + slot], late)).astype(np.int32)
+            starts.append(filled)
+            indices.append(index)
+            values.append(np.concatenate((visits[where], np.ones(len(index) - len(where)))))
+            filled += len(index)
+        if starts:
+            count = len(starts)
+            self.highs.addCols(count, np.zeros(count), np.zeros(count), np.full(count, self.unbounded),
+                               filled, np.array(starts, dtype=np.int32), np.concatenate(indices),
+                               np.concatenate(values))
 
     def dual_point(self, duals: np.ndarray) -> np.ndarray:
-        """The certificate's point nearest the master's duals: π_r = min(y_r, 1), then η_j = min(y_j, 1) of
-        the position rows."""
+        """The certificate's point nearest the master's duals: π_r = min(y_r, 1), then ζ_t = min(y_t, 0) of
+        the rows of Hall's condition."""
         return np.concatenate((np.minimum(duals[:self.rows], 1.0),
-                               np.minimum(duals[self.rows + self.slots:], 1.0)))
+                               np.minimum(duals[self.rows + self.slots:], 0.0)))
 
     def solve(self) -> tuple[float, np.ndarray]:
         """The restricted optimum of the artificials and the row duals (HiGHS: reduced cost = c − Aᵀy)."""
@@ -358,8 +381,6 @@ PROVEN, POINT, UNDECIDED = "proven", "point", "undecided"
 """What :func:`generate_columns` ends with: the certificate proves P(T) empty; the master found a point of
 P(T) (over the walks priced); neither (out of rounds, or no walk to add without a proof)."""
 
-Walks = list[tuple[int, tuple[int, ...], np.ndarray, int]]
-"""Walks found: (slot index, passes in flight order, visits per row, units)."""
 PriceAt = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple[float, Walks]]
 """(the point (π, ρ) to price at, the master's point (:meth:`RestrictedMaster.dual_point`), all its duals) →
 (certificate value at the point, walks of positive reduced cost at the master's duals)."""
@@ -389,8 +410,7 @@ def generate_columns(master: RestrictedMaster, price: PriceAt, stop: Callable[[]
                 break
         if not walks:
             return UNDECIDED
-        for index, _, visits, used in walks:
-            master.add(index, visits, used)
+        master.add(walks)
         found(walks)
     return UNDECIDED
 
@@ -560,9 +580,7 @@ class WalkSearch:
         used_slots = len(self.slots) if count is None else count
         units, positions = self.cap_units(trial)[:used_slots], self.position_units(trial, count)
         master = RestrictedMaster(self.rows, used_slots, exact, positions)
-        for index, _, visits, used in self.pool:
-            if index < used_slots and used <= units[index]:
-                master.add(index, visits, used)
+        master.add([walk for walk in self.pool if walk[0] < used_slots and walk[3] <= units[walk[0]]])
 
         def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
             return price_walks(self.pricers, self.leader[:used_slots], units, point, prize, duals, self.stop,
@@ -579,14 +597,20 @@ def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], un
                 point: np.ndarray, prize: np.ndarray, duals: np.ndarray, stop: Callable[[], bool],
                 exact: bool = False, positions: list[list[int]] | None = None) -> tuple[float, Walks]:
     """The certificate's value Σ π − Σ max(0, price_k) (with ``exact``, every slot flying,
-    − Σ max(−1, price_k); with ``positions`` (eq. 57), Σ π + Σ η − Σ max(−1, max_j (price_kj + η_j))) at the
-    point ``point`` = (π, η), and the walks best there of positive reduced cost at the master's duals (its
-    point ``prize``, ``duals``): (slot index, passes, visits, units). ``pricers`` by times class (its leader
-    slot), ``leaders`` and ``units`` (⌊c_k/δ⌋, −1 for none) per slot index, ``positions`` per slot index each
+    − Σ max(−1, price_k); with ``positions`` (eq. 57), Σ π + Σ_t (m − t)ζ_t
+    − Σ max(−1, max_j (price_kj + Z_j)), Z_j = ζ_1 + … + ζ_j) at the point ``point`` = (π, ζ),
+    and the walks best there of positive reduced cost at the master's duals (its point ``prize``,
+    ``duals``): (slot index, passes, visits, units). ``pricers`` by times class (its leader slot),
+    ``leaders`` and ``units`` (⌊c_k/δ⌋, −1 for none) per slot index, ``positions`` per slot index each
     position's units."""
-    rows = len(point) - (0 if positions is None else len(positions[0]))
-    pi, eta, master_eta = point[:rows], point[rows:], duals[rows + len(units):]
-    value, found = float(pi.sum() + eta.sum()), []
+    late = 0 if positions is None else len(units) - 1
+    rows = len(point) - late
+    pi, value, found = point[:rows], float(point[:rows].sum()), []
+    charge, master_charge = np.zeros(1), np.zeros(1)     # Z_j = ζ_1 + … + ζ_j, Z_0 = 0, at each position j
+    if positions is not None:
+        value += float(np.arange(late, 0, -1) @ point[rows:])
+        charge = np.concatenate(([0.0], np.cumsum(point[rows:])))
+        master_charge = np.concatenate(([0.0], np.cumsum(duals[rows + len(units):])))
     per_pass = np.repeat(pi, 2)
     tables = {leader: pricer.table(per_pass, stop) for leader, (pricer, _) in pricers.items()}
     least = -1.0 if exact or positions is not None else 0.0     # the largest −μ_k: 1 if the slot must fly
@@ -595,15 +619,14 @@ def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], un
             value -= least
             continue
         pricer = pricers[leader][0]
-        caps = np.array([cap_units] if positions is None else positions[index])
-        gains = pricer.prices(tables[leader], caps) + (0.0 if positions is None else eta)
+        caps = [cap_units] if positions is None else positions[index]
+        gains = pricer.prices(tables[leader], np.array(caps)) + charge
         value -= max(least, float(gains.max()))
         _, walks = pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass)
         for _, passes, used in walks:
             visits = visits_of(passes, rows)
-            reduced = float(visits @ prize[:rows]) + duals[rows + index]
-            if positions is not None:
-                reduced += float(master_eta[caps >= used].max(initial=-inf))
+            reduced = float(visits @ prize[:rows]) + duals[rows + index] + \
+                float(master_charge[0 if positions is None else earliest(caps, used)])
             if reduced > CERTIFY:
                 found.append((index, passes, visits, used))
     return value, found
