@@ -120,6 +120,22 @@ def test_the_route_lp_assigns_landing_positions_and_proves_the_optimum_the_summe
     assert route_lower_bound(instance, 500.0) == pytest.approx(optimum, rel=2e-4)
 
 
+def test_three_uavs_landing_in_three_positions_are_bounded_at_their_optimum():
+    # rows of 150, 150 and 250 s (every leg 10 s), UAVs launched at 0, 100 and 150 s, 60 s between landings:
+    # the best spaced plan (brute force) lands at 380 s; summing the landings proved 346.7 s only. Hall's rows
+    # for both later positions (t = 1, 2) are needed to see it.
+    times = np.full((7, 7), 10.0)
+    np.fill_diagonal(times, 0.0)
+    for row, length in enumerate((150.0, 150.0, 250.0)):
+        times[2 * row + 1, 2 * row + 2] = times[2 * row + 2, 2 * row + 1] = length
+    times = np.repeat(times[None], 3, axis=0)
+    delays, batteries = np.array([0.0, 100.0, 150.0]), np.full(3, 1e5)
+    optimum = spaced_optimum(times, delays, batteries, 60.0, False)
+    assert optimum == pytest.approx(380.0)
+    instance = offset_instance(times, delays, batteries, 60.0, avoid_diagonals=False)
+    assert route_lower_bound(instance, 500.0) == pytest.approx(optimum, rel=2e-4)
+
+
 def test_the_offsets_of_the_capacity_bound_go_largest_to_the_smallest_key():
     assert offsets_against(np.array([300.0, 100.0, 200.0]), 10.0).tolist() == [0.0, 20.0, 10.0]
     assert offsets_against(np.array([5.0, 5.0]), 30.0).tolist() == [30.0, 0.0]      # a tie: the first first
