@@ -198,9 +198,9 @@ class Pricer:
         return (best,)
 
     def walks(self, tables: tuple[np.ndarray, ...], cap_units: int,
-              prize: np.ndarray) -> tuple[float, list[tuple[float, tuple[int, ...], int]]]:
-        """(price, [(prize, passes in flight order, units)] of the best walks by distinct last pass)
-        within ``cap_units``."""
+              prize: np.ndarray) -> list[tuple[tuple[int, ...], int]]:
+        """[(passes in flight order, units)] of the best walks by distinct last pass within ``cap_units``
+        (their prize is :meth:`prices`' business)."""
         best, ends = tables[0], cap_units - self.home
         found = []
         for p in np.nonzero(ends >= 0)[0]:
@@ -209,10 +209,8 @@ class Pricer:
             if isfinite(column[tau]):
                 found.append((float(column[tau]), tau, int(p)))
         found.sort(reverse=True)
-        price = found[0][0] if found else -inf
-        kept = found[:COLUMNS_PER_SLOT]
-        return price, [(value, self.walk(tables, tau, p, prize), tau + int(self.home[p]))
-                       for value, tau, p in kept]
+        return [(self.walk(tables, tau, p, prize), tau + int(self.home[p]))
+                for _, tau, p in found[:COLUMNS_PER_SLOT]]
 
     def prices(self, tables: tuple[np.ndarray, ...], caps: np.ndarray) -> np.ndarray:
         """(len(caps),) the best prize of a walk within each of these caps in units (−inf: none)."""
@@ -622,8 +620,7 @@ def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], un
         caps = [cap_units] if positions is None else positions[index]
         gains = pricer.prices(tables[leader], np.array(caps)) + charge
         value -= max(least, float(gains.max()))
-        _, walks = pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass)
-        for _, passes, used in walks:
+        for passes, used in pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass):
             visits = visits_of(passes, rows)
             reduced = float(visits @ prize[:rows]) + duals[rows + index] + \
                 float(master_charge[0 if positions is None else earliest(caps, used)])
