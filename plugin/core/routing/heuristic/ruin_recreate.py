@@ -4,6 +4,12 @@ Each round takes 2–8 neighbouring rows out, often around the latest route, and
 one by one or in pairs where they add the least flight without landing after the best plan's
 mission time; the local search (:mod:`.local_search`) then descends again, and the search goes
 on from the result if it is not much worse than the best plan (threshold acceptance).
+
+A search that has gone one round per row without a new best widens (:data:`_WIDE_AFTER`): its ruins
+take out up to two routes' worth of rows and it goes on from plans up to :data:`_WIDE_THRESHOLD` above
+the best. Small ruins cannot leave a plan whose UAVs each fly a region of their own when a better plan
+redraws the regions (convex-80 of bench/turn_aware.py: 1686.2 s for 260 s without a gain; widened,
+1666–1669 s on the seeds where it escapes).
 """
 from __future__ import annotations
 
@@ -18,6 +24,10 @@ _STALE_ROUNDS = 3
 """Ruin-and-recreate rounds without gain, per row, before the search stops early."""
 _THRESHOLD = 0.003
 """Ruin and recreate goes on from plans whose latest landing is at most 0.3 % above the best."""
+_WIDE_AFTER = 1
+"""Rounds without gain, per row, after which the search widens (of :data:`_STALE_ROUNDS` in all)."""
+_WIDE_THRESHOLD = 0.009
+"""The threshold of a widened search: plans landing at most 0.9 % above the best."""
 
 
 class _RuinAndRecreate:
@@ -31,7 +41,8 @@ class _RuinAndRecreate:
         """Descend, then ruin and recreate: take 2–8 neighbouring rows out of their routes
         (:meth:`_ruined`), put them back (:meth:`_pieces`, :meth:`_reinsert`), descend again; go on from the
         result if its latest landing is within :data:`_THRESHOLD` of the best one (a threshold
-        acceptance that lets the search leave a local optimum), and keep the best plan seen.
+        acceptance that lets the search leave a local optimum; wider ruins and :data:`_WIDE_THRESHOLD` after
+        :data:`_WIDE_AFTER` rounds per row without gain), and keep the best plan seen.
         Stops at the deadline, after :data:`_STALE_ROUNDS` rounds per row without a new best,
         when the latest landing reaches ``target`` (a proven bound), or, with
         ``until_feasible``, once every battery holds. ``on_best`` hears each new best latest
@@ -47,7 +58,8 @@ class _RuinAndRecreate:
                 break
             stale += 1
             saved = search.seqs()
-            taken = self._ruined(rng)
+            wide = stale > _WIDE_AFTER * rows
+            taken = self._ruined(rng, wide)
             seqs = [[r for r in seq if r not in taken] for seq in saved]
             if search.forced is not None and sum(1 for seq in seqs if seq) < search.forced:
                 continue
@@ -60,16 +72,18 @@ class _RuinAndRecreate:
             if _better(key, best_key):
                 best, best_key, stale = search.seqs(), key, 0
                 on_best(key[0])
-            elif key[0] > best_key[0] * (1 + _THRESHOLD):
+            elif key[0] > best_key[0] * (1 + (_WIDE_THRESHOLD if wide else _THRESHOLD)):
                 search.load(saved)
         search.load(best)
 
-    def _ruined(self, rng: random.Random) -> set[int]:
-        """2–8 rows to take out: a stretch of the sweep order, or a row and its nearest rows,
-        from a row of the latest-landing route half the time (only its landing sets the
-        mission time), else from any row."""
+    def _ruined(self, rng: random.Random, wide: bool) -> set[int]:
+        """2–8 rows to take out (``wide``: up to twice the rows per launched UAV, if more): a stretch of
+        the sweep order, or a row and its nearest rows, from a row of the latest-landing route half the
+        time (only its landing sets the mission time), else from any row."""
         times = self.search.r.times
-        rows, size = times.rows, rng.randint(2, 8)
+        rows = times.rows
+        most = max(8, 2 * rows // max(1, self.search.launched())) if wide else 8
+        size = rng.randint(2, most)
         if rng.random() < 0.5:
             seed = rng.choice(max(self.search.plan, key=lambda route: route.land).seq)
         else:
