@@ -34,6 +34,7 @@ from uavcoverage.plugin.core.routing.graph import end_node, path_time, start_nod
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.heuristic.construction import _start
 from uavcoverage.plugin.core.routing.heuristic.local_search import _LocalSearch
+from uavcoverage.plugin.core.routing.heuristic.ruin_recreate import _RuinAndRecreate
 from uavcoverage.plugin.core.routing.heuristic.times import _Routes, _Times
 from uavcoverage.plugin.core.routing.instance import RoutingInstance
 from uavcoverage.plugin.core.routing.paper_model import contiguous_tours
@@ -256,3 +257,30 @@ def test_compaction_leaves_plans_without_a_battery_bound_route_alone():
     before = [list(route.seq) for route in search.plan]
     assert not search.compact()
     assert [route.seq for route in search.plan] == before
+
+
+def test_a_stale_search_widens_its_ruins_after_one_round_per_row():
+    # 30 rows over 6 UAVs: ruins of 2-8 rows until 30 rounds have gone without a new best, then of up to
+    # 2 * 30 / 6 = 10 rows, the 90-round stale limit ending the run
+    _, _, _, search = descended_search(3600.0)
+    rounds = _RuinAndRecreate(search)
+    rows, launched = 30, search.launched()
+    assert launched == 6
+    heard, ruined, ruin = [], [], rounds._ruined
+
+    def recorded(rng, wide):
+        taken = ruin(rng, wide)
+        ruined.append((wide, len(taken), heard[-1] if heard else None))
+        return taken
+
+    rounds._ruined = recorded
+    rounds.run(random.Random(3), on_best=heard.append)
+    fresh = [index for index, (_, _, best) in enumerate(ruined) if index and best != ruined[index - 1][2]]
+    last_gain = fresh[-1] if fresh else 0
+    stale = ruined[last_gain:]
+    assert len(stale) == 3 * rows                                     # the run ended on its stale limit
+    assert not any(wide for wide, _, _ in stale[:rows])
+    assert all(wide for wide, _, _ in stale[rows:])
+    assert max(size for wide, size, _ in ruined if not wide) <= 8
+    wide_sizes = [size for wide, size, _ in ruined if wide]
+    assert max(wide_sizes) > 8 and max(wide_sizes) <= 2 * rows // launched
