@@ -108,8 +108,8 @@ class SolveOptions:
     """Seed of the heuristic (:func:`.routing.heuristic.heuristic_tours`) of the "strong" formulation,
     passed on through :class:`.routing.pipeline.PipelineSettings`: the same input, options and seed give
     the same plan whenever no stage of the solve is cut short by the clock (a plan proven optimal
-    early, say); another seed may give another plan, as valid. 0, the default, keeps the plans of
-    the releases before it was an option. No Processing parameter offers it: scripts reach it
+    early, say); another seed may give another plan, as valid. 0, the default, is the random stream
+    of the releases before it was an option. No Processing parameter offers it: scripts reach it
     through the core (``plan_mission(..., SolveOptions(seed=...))``)."""
 
 

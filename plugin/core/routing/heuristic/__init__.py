@@ -55,7 +55,7 @@ def heuristic_tours(instance: RoutingInstance, time_budget_s: float = 2.0,
     goes on past the rounds without gain that end it otherwise, to the end of the budget.
     ``seed`` seeds the randomised parts (ruin and recreate, and the battery repair): the same instance,
     budget and seed give the same plan, unless the budget itself cuts the search (it stops on the
-    clock); a different seed gives another, equally valid plan. 0, the default, gives the plans of
+    clock); a different seed gives another, equally valid plan. 0, the default, is the random stream of
     the releases before the seed was a parameter (``SolveOptions.seed`` of the planner)."""
     deadline = time.monotonic() + time_budget_s
     rng = random.Random(seed)  # nosec B311  # seeds the heuristic's search (reproducible plans), not security
