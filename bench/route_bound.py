@@ -8,8 +8,10 @@ eqs. 13–14 on):
 - **plan**: the heuristic's plan after ``--heuristic`` seconds (seed 0), and the best known V: the lower
   of that plan's V and the "ours V" of bench/REPORT.md (the pipeline at 60 s; a plan validated there);
 - **comb.**: bounds.mission_lower_bound and its time;
-- **route**: route_bound_details searched up to the best known V, stopped at ``--limit`` seconds; its
-  time, trials, certified trials, columns, and whether the bisection ended;
+- **route**: route_bound_details searched up to the best known V, stopped at ``--limit`` seconds, on
+  instances of up to 40 rows (branch_price.BRANCH_PRICE_MAX_ROWS) with the finer grids of eq. 58 as the
+  pipeline searches them; its time, trials, certified trials, columns, and whether the bisection ended
+  (and on how many finer grids);
 - **pipeline** (with ``--pipeline S``, on the instances above 20 rows): solve_by_pipeline at S seconds,
   its V, bound and gap, which now include the route bound stage.
 
@@ -42,6 +44,7 @@ RUN = runpy.run_path(str(REPO / "bench" / "run.py"))  # load(), and the staged p
 
 from uavcoverage.plugin.core.routing.backends import silence_highs_banner
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
+from uavcoverage.plugin.core.routing.branch_price import BRANCH_PRICE_MAX_ROWS
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
 from uavcoverage.plugin.core.routing.route_bound import route_bound_details
@@ -86,7 +89,8 @@ def bounded(record: dict, best: float, limit: float) -> None:
     comb = mission_lower_bound(instance)
     comb_s = time.monotonic() - started
     started = time.monotonic()
-    details = route_bound_details(instance, best, until=started + limit)
+    refine = record["rows"] <= BRANCH_PRICE_MAX_ROWS
+    details = route_bound_details(instance, best, until=started + limit, refine=refine)
     record.update(best=best, comb=comb, comb_s=comb_s, route=details.bound,
                   route_s=time.monotonic() - started, details=details, limit=limit)
 
@@ -127,7 +131,7 @@ def bound_cells(record: dict) -> list[str]:
             f"{best:.1f}", f"{record['comb']:.1f}", f"{100 * gap(best, record['comb']):.2f} %",
             f"{record['comb_s']:.3f}", f"{record['route']:.1f}", f"{100 * gap(best, record['route']):.2f} %",
             f"{record['route_s']:.2f}", f"{d.trials}/{d.certified}", str(d.columns),
-            "yes" if d.complete else "no"]
+            ("yes" if d.complete else "no") + (f", {d.refined} finer" if d.refined else "")]
 
 
 def pipe_cells(record: dict) -> list[str]:
@@ -169,7 +173,8 @@ def write(limit: float, heuristic_s: float, pipeline_s: float | None) -> None:
         "", "## Per instance", "",
         "plan = heuristic V after the heuristic's seconds; "
         "best = lower of plan and bench/REPORT.md's ours V; "
-        "comb. = bounds.mission_lower_bound; route = route_bound_details up to best; trials/cert. = trial "
+        "comb. = bounds.mission_lower_bound; route = route_bound_details up to best (to 40 rows with the "
+        "finer grids of eq. 58); trials/cert. = trial "
         "times tested / proven V > T; gaps against best; times in s.", "",
     ]
     head = ["instance", "R", "M", "plan V", "best V", "comb.", "comb. gap", "comb. s", "route", "route gap",
@@ -310,8 +315,9 @@ def write_turn(limit: float, heuristic_s: float, pipeline_s: float | None) -> No
              "", "## Per instance", "",
              "battery × = the batteries ÷ the instance's own; plan = heuristic V after the heuristic's "
              "seconds; best = lower of plan and the pipeline's V; comb. = bounds.mission_lower_bound; "
-             "route = route_bound_details up to best; comb./route gaps against best; pipeline gap = its "
-             "own (V − LB) / V, its GAP; s to 2 %, s to plan, s to LB = seconds from the call until its "
+             "route = route_bound_details up to best (to 40 rows with the finer grids of eq. 58); "
+             "comb./route gaps against best; pipeline gap = its own (V − LB) / V, its GAP; s to 2 %, "
+             "s to plan, s to LB = seconds from the call until its "
              "on_progress reported a gap ≤ 2 %, its final plan, its final bound; times in s.", ""]
     head = ["instance", "R", "M", "battery ×", "plan V", "best V", "comb.", "comb. gap", "comb. s", "route",
             "route gap", "route s", "trials/cert.", "columns", "ended"]

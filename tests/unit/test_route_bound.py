@@ -74,8 +74,9 @@ def test_the_route_bound_never_exceeds_the_optimum_and_never_falls_below_the_com
     combinatorial = mission_lower_bound(instance)
     upper = 2 * optimum + 100.0 if optimum < inf else 10_000.0     # room above the optimum to overshoot
     bound = route_lower_bound(instance, upper)
-    assert bound >= combinatorial
-    assert bound <= optimum * (1 + SLACK)
+    refined = route_lower_bound(instance, upper, refine=True)
+    assert refined >= bound >= combinatorial
+    assert refined <= optimum * (1 + SLACK)
 
 
 @pytest.mark.parametrize("rows", [rectangle(9), ragged(12, 3), triangle(10)])
@@ -104,6 +105,18 @@ def test_the_route_bound_sees_far_rows_the_work_totals_miss():
     instance = RoutingInstance(times, np.array([0.0, 10.0]), np.full(2, 1e4))
     bound, optimum = route_lower_bound(instance, 1000.0), partition_optimum(instance)
     assert mission_lower_bound(instance) * 1.2 < bound <= optimum * (1 + SLACK)
+
+
+def test_finer_grids_lift_the_bound_the_floors_of_the_first_grid_hold_down():
+    # the instance above: on the first grid (δ = 0.5 s) the LP stops 1.4 s below the optimum; the finer
+    # grids of eq. 58 close all but a few hundredths of a second of it, and never pass it
+    rng = np.random.default_rng(1)
+    instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4))
+    first, optimum = route_bound_details(instance, 1000.0), partition_optimum(instance)
+    refined = route_bound_details(instance, 1000.0, refine=True)
+    assert first.refined == 0 and refined.refined >= 2
+    assert first.bound < optimum - 1.0
+    assert optimum - 0.1 < refined.bound <= optimum * (1 + SLACK)
 
 
 def test_the_route_bound_stops_when_told_with_the_combinatorial_bound():

@@ -303,9 +303,11 @@ def _heuristic(run: _Solve) -> RoutingResult | None:
 def _route_bound(run: _Solve) -> RoutingResult | None:
     """The route LP bound of :mod:`.route_bound`, searched up to the best plan's V, for
     :data:`.route_bound.ROUTE_BOUND_SHARE` of the time left (at most :data:`.route_bound.ROUTE_BOUND_MAX_S`):
-    after the first plans, so it never delays them. Raises the bound of the solve (never lowers it) and
-    ends the solve (min-max) when the best plan meets it within the gap, or, with landing slots, when an
-    exact stage has settled the plan (:attr:`_Solve.settled`: nothing later would better it)."""
+    after the first plans, so it never delays them. Up to :data:`.branch_price.BRANCH_PRICE_MAX_ROWS` rows,
+    where a proof is within reach, it goes on over finer grids (eq. 58) while its time lasts. Raises the
+    bound of the solve (never lowers it) and ends the solve (min-max) when the best plan meets it within
+    the gap, or, with landing slots, when an exact stage has settled the plan (:attr:`_Solve.settled`:
+    nothing later would better it)."""
     if run.start is None:
         return None
     instance, settings = run.instance, run.settings
@@ -324,7 +326,8 @@ def _route_bound(run: _Solve) -> RoutingResult | None:
         return settings.is_canceled() or run.lower >= closing
 
     silence_highs_banner()
-    hear(route_lower_bound(instance, mission, run.lower, stop, run.deadline.at(seconds), hear))
+    refine = row_count(instance.node_count) <= BRANCH_PRICE_MAX_ROWS
+    hear(route_lower_bound(instance, mission, run.lower, stop, run.deadline.at(seconds), hear, refine))
     if settings.is_canceled():
         raise SolveCancelled()
     if settings.minmax and mission <= run.lower * (1 + max(settings.mip_gap, TOLERANCE)):

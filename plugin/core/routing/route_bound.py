@@ -50,6 +50,19 @@ as the time allows). The answer is the larger of the two bounds, so it is never 
 generation, Wentges smoothing, walks kept from earlier trials) changes the speed only: no step of the
 proof depends on them.
 
+**Grid refinement (eq. 58).** The floors let through a walk of n steps whose flight exceeds its cap by up
+to n·δ, so the LP's threshold can sit a few δ below the optimum, and so can every node's LP of a
+branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on over
+grids of δ' = δ/4 and δ/16 (:data:`REFINE_FACTOR`, while the DP stays within :data:`FINE_CELLS`), each
+bisecting from the bound proven so far up to the plan.
+Every grid's certificate is the one above, so each T it proves is a valid bound. Where the caps set the
+grids (δ = 4δ'), a finer grid is never weaker:
+
+    Σ ⌊t/δ⌋ = Σ ⌊⌊t/δ'⌋/4⌋ ≤ ⌊Σ ⌊t/δ'⌋/4⌋ ≤ ⌊⌊c/δ'⌋/4⌋ = ⌊c/δ⌋,                              (eq. 58)
+
+so a walk within the cap on δ' is within it on δ: Ω_k(T) on δ' ⊆ Ω_k(T) on δ. The walks found on the
+coarser grid are handed on with their units counted again on the finer one.
+
 **Landing slots (eq. 57).** With a landing interval Δ (:mod:`.landing`) the caps use d_k without its
 landing offset, and the LP is solved for each count m of UAVs apart (the count bound B(m) of :mod:`.bounds`
 skips those it already rules out). A plan of m UAVs lands them Δ apart and the last by T, so its j-th
@@ -113,6 +126,15 @@ GRID_STEPS = 2000
 """Time units of the largest cap (δ = cap / GRID_STEPS unless the shortest step is shorter)."""
 MAX_GRID = 20_000
 """No bound above this many time units (rows so short that δ would be tiny): the DP would not end in time."""
+REFINE_FACTOR = 4
+"""Each finer grid of a refined search (``refine``) has this many times the units of the one before."""
+REFINEMENTS = 2
+"""Finer grids of a refined search, at most (on survey-40x7 a third, 100 000 units, proved no higher T)."""
+FINE_CELLS = 2_600_000
+"""A finer grid only while its units times the passes stay within this (the pair DP keeps three tables
+of that many cells, 8 bytes each: about 60 MB)."""
+REFINED_BISECTION_GAP = 1e-5
+"""Relative width at which the bisection of a finer grid stops."""
 MAX_CELLS = 4_000_000
 """Gathered (τ, p', p) values per DP block (8 bytes each)."""
 CERTIFY = 1e-6
@@ -196,6 +218,11 @@ class Pricer:
             np.maximum(rows, reach + prize[None, :], out=rows)
             best[taus + pad] = rows
         return (best,)
+
+    def units_of(self, passes: tuple[int, ...]) -> int:
+        """Σ u of the walk over ``passes``: its units on this grid (above ``limit`` when it does not fit)."""
+        route = np.asarray(passes, dtype=np.int64)
+        return int(self.start[route[0]] + self.step[route[:-1], route[1:]].sum() + self.home[route[-1]])
 
     def walks(self, tables: tuple[np.ndarray, ...], cap_units: int,
               prize: np.ndarray) -> list[tuple[tuple[int, ...], int]]:
@@ -431,21 +458,25 @@ class RouteBound:
     """Both bisections ran to :data:`BISECTION_GAP` (False: stopped, or out of grid)."""
     two_cycle_free: bool
     """The bound is that of the walks without 2-cycles (:class:`PairPricer`), not only the plain walks'."""
+    refined: int = 0
+    """Finer grids (``refine``) whose bisection ended."""
 
 
 def route_lower_bound(instance: RoutingInstance, upper_s: float, lower_s: float | None = None,
                       should_stop: Callable[[], bool] | None = None, until: float | None = None,
-                      on_bound: Callable[[float], None] | None = None) -> float:
+                      on_bound: Callable[[float], None] | None = None, refine: bool = False) -> float:
     """A lower bound on V, never below :func:`.bounds.mission_lower_bound` (or ``lower_s``, a bound the
     caller has proven), from the route LP of the module docstring, searched up to ``upper_s`` (a known
     plan's V). Stops early, with the best bound so far, once ``should_stop()`` turns true or
-    :func:`time.monotonic` passes ``until``; ``on_bound`` hears each higher bound as it is proven."""
-    return route_bound_details(instance, upper_s, lower_s, should_stop, until, on_bound).bound
+    :func:`time.monotonic` passes ``until``; ``on_bound`` hears each higher bound as it is proven. With
+    ``refine``, the search goes on over finer grids while the time allows (the module docstring's grid
+    refinement)."""
+    return route_bound_details(instance, upper_s, lower_s, should_stop, until, on_bound, refine).bound
 
 
 def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: float | None = None,
                         should_stop: Callable[[], bool] | None = None, until: float | None = None,
-                        on_bound: Callable[[float], None] | None = None) -> RouteBound:
+                        on_bound: Callable[[float], None] | None = None, refine: bool = False) -> RouteBound:
     """:func:`route_lower_bound` with the figures of its search."""
     known = mission_lower_bound(instance) if lower_s is None else float(lower_s)
     if highspy is None or not isfinite(known) or not isfinite(upper_s) or upper_s <= known:
@@ -461,11 +492,27 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
             search = WalkSearch(instance, float(upper_s), stop, pairs)
             _bisect(search, figures, float(upper_s), on_bound, counts)
             figures[4] += 1
+        for steps in _finer_grids(search.rows) if refine else ():
+            search = WalkSearch(instance, float(upper_s), stop, True, steps, search.pool)
+            _bisect(search, figures, float(upper_s), on_bound, counts, REFINED_BISECTION_GAP)
+            figures[4] += 1
     except PricingStopped:
         pass
     bound, trials, certified, columns, phases = figures
-    return RouteBound(max(bound, known), known, int(trials), int(certified), int(columns), phases == 2,
-                      phases == 2)
+    return RouteBound(max(bound, known), known, int(trials), int(certified), int(columns), phases >= 2,
+                      phases >= 2, max(0, int(phases) - 2))
+
+
+def _finer_grids(rows: int) -> list[int]:
+    """The units of the largest cap on each finer grid: :data:`GRID_STEPS` times the first
+    :data:`REFINEMENTS` powers of :data:`REFINE_FACTOR`, within :data:`FINE_CELLS` over the 2·``rows``
+    passes."""
+    grids: list[int] = []
+    steps = GRID_STEPS * REFINE_FACTOR
+    while steps * 2 * rows <= FINE_CELLS and len(grids) < REFINEMENTS:
+        grids.append(steps)
+        steps *= REFINE_FACTOR
+    return grids
 
 
 def _counts(instance: RoutingInstance) -> dict[int, float]:
@@ -476,10 +523,11 @@ def _counts(instance: RoutingInstance) -> dict[int, float]:
 
 
 def _bisect(search: WalkSearch, figures: list, high: float, on_bound: Callable[[float], None] | None,
-            counts: dict[int, float] | None = None) -> None:
-    """Bisect over T from ``figures[0]`` (proven) up to ``high``, raising ``figures[0]`` at each proof; with
-    ``counts`` (m → the T proven for plans of m UAVs, raised as it goes) T is proven when it is for each m."""
-    while high - figures[0] > BISECTION_GAP * high:
+            counts: dict[int, float] | None = None, width: float = BISECTION_GAP) -> None:
+    """Bisect over T from ``figures[0]`` (proven) up to ``high``, to the relative ``width``, raising
+    ``figures[0]`` at each proof; with ``counts`` (m → the T proven for plans of m UAVs, raised as it goes) T
+    is proven when it is for each m."""
+    while high - figures[0] > width * high:
         trial = 0.5 * (figures[0] + high)
         figures[1] += 1
         columns = search.columns
@@ -511,7 +559,8 @@ class WalkSearch:
     by the largest cap at ``upper``, so a walk keeps its units from trial to trial) and one pool of the
     walks found, each handed to the master of every later trial whose cap it fits."""
 
-    def __init__(self, instance: RoutingInstance, upper: float, stop: Callable[[], bool], pairs: bool):
+    def __init__(self, instance: RoutingInstance, upper: float, stop: Callable[[], bool], pairs: bool,
+                 steps: int = GRID_STEPS, seed: Walks | None = None):
         self.instance, self.stop, self.columns, self.pairs = instance, stop, 0, pairs
         self.rows = row_count(instance.node_count)
         count = instance.uav_count if instance.uav_count is not None else instance.slot_count
@@ -523,10 +572,12 @@ class WalkSearch:
         """By times class (its leader slot), the costs between passes."""
         self.grid: dict[int, tuple[float, int]] = {}
         """By times class, δ and the DP's limit in units."""
-        self._set_grids(times, self._caps(upper))
+        self._set_grids(times, self._caps(upper), steps)
         self.pricers = self.pricers_with(lambda passes: passes)
-        self.pool: Walks = []
-        """(slot index, passes, visits per row, units) of every walk found so far."""
+        self.pool: Walks = [(slot, passes, visits, self.pricers[self.leader[slot]][0].units_of(passes))
+                            for slot, passes, visits, _ in seed or ()]
+        """(slot index, passes, visits per row, units) of every walk found so far (``seed``'s walks first,
+        their units counted on this search's grid)."""
 
     def _caps(self, trial: float) -> list[float]:
         inst = self.instance
@@ -534,15 +585,17 @@ class WalkSearch:
         return [min(float(inst.batteries[k]) * (1 + TOLERANCE), trial - float(delays[k]))
                 * (1 + TOLERANCE) for k in self.slots]
 
-    def _set_grids(self, times: np.ndarray, caps: list[float]) -> None:
-        """Per times class that flies at ``caps``, its costs between passes and its grid."""
+    def _set_grids(self, times: np.ndarray, caps: list[float], steps: int) -> None:
+        """Per times class that flies at ``caps``, its costs between passes and its grid of ``steps`` units
+        over its largest cap (fewer when its shortest step is shorter)."""
+        most = MAX_GRID if steps <= GRID_STEPS else FINE_CELLS // (2 * self.rows)
         for leader in set(self.leader):
             passes = Passes.of(times[leader], self.rows, self.instance.avoid_diagonals)
             biggest = max(c for c, k in zip(caps, self.leader) if k == leader)
             if biggest <= 0:
                 continue
-            delta = min(biggest / GRID_STEPS, passes.shortest()) * (1 - 1e-6)
-            if delta <= 0 or biggest / delta > MAX_GRID:
+            delta = min(biggest / steps, passes.shortest()) * (1 - 1e-6)
+            if delta <= 0 or biggest / delta > most:
                 raise PricingStopped()
             self.passes[leader], self.grid[leader] = passes, (delta, floor(biggest / delta * (1 + _FLOOR)))
 
