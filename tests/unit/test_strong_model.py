@@ -147,8 +147,8 @@ def test_too_large_a_model_is_not_built(monkeypatch, milp_only):
     assert result.status == "time limit" and 0 < result.gap < 1
 
 
-def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_only):
-    *_, instance = unproven_instance()
+def _record_searches(monkeypatch) -> list:
+    """The pipeline's calls of the heuristic, recorded as (seconds, start tours, its plan, persist)."""
     calls = []
 
     def recording(*args, **kwargs):
@@ -157,6 +157,28 @@ def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_o
         return tours
 
     monkeypatch.setattr(pipeline, "heuristic_tours", recording)
+    return calls
+
+
+def test_a_milp_that_would_not_get_its_least_time_is_not_started_and_the_search_gets_it(monkeypatch,
+                                                                                          milp_only):
+    *_, instance = unproven_instance()
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the MILP was started")
+
+    monkeypatch.setattr(pipeline, "solve_strong_milp", refuse)
+    monkeypatch.setattr(pipeline, "MILP_SECONDS_PER_LEG", 10.0)      # far more than the 3 s of the solve
+    calls = _record_searches(monkeypatch)
+    result = strong(instance, time_limit_s=3.0)
+    budget, _, _, persist = calls[-1]
+    assert budget > 1.0 and persist            # all of the time left, not the half before a MILP
+    assert result.status == "time limit" and result.gap is not None
+
+
+def test_without_a_milp_the_local_search_takes_the_time_left(monkeypatch, milp_only):
+    *_, instance = unproven_instance()
+    calls = _record_searches(monkeypatch)
     result = strong(instance, time_limit_s=3.0, max_legs=0)
     budget, given, searched, persist = calls[-1]
     earlier = min(as_result(instance, tours).objective_s for _, _, tours, _ in calls[:-1])

@@ -26,15 +26,17 @@ REGION_SHARE = 0.5
 the MILP still gets at least the other half, as it alone can prove."""
 SEARCH_SHARE = 0.5
 """Of the time left after that: the local search from the best plan until it stops gaining, before
-the MILP; instances too large for the MILP give the search all of the time left."""
+the MILP; instances too large for the MILP, or whose MILP would not get its least time
+(:data:`MILP_SECONDS_PER_LEG`) after the search, give the search all of the time left."""
 SEARCH_MARGIN_S = 0.05
 """The local search stops this early: its last step and the answer must still end within the limit."""
 MILP_MIN_S = 0.05
 """With no more time left the MILP is not built: HiGHS would stop before its presolve ends."""
-MILP_SECONDS_PER_LEG = 1.5e-4
-"""Least time, per leg binary, the strong MILP must have left to be worth starting: building the model and
-HiGHS's presolve and root LP, which its callbacks cannot interrupt, took 9 s on the bench's 58 560-leg
-tri-60 (this 2-core machine) when given 4; with less time left the MILP would only overrun the limit."""
+MILP_SECONDS_PER_LEG = 4e-4
+"""Least time, per leg binary, the strong MILP must have left to be worth starting: on the turn-aware tri-60
+(58 560 legs, this 2-core machine) building the model took 6–9 s, and HiGHS, given 4 s, took 15 s more
+(handing the model over, presolve and root LP, which its callbacks cannot interrupt) and found no plan; with
+less time left the MILP only overran the limit (a 60 s pipeline ended at 65.7 s)."""
 MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14): a larger model
 would not even be built, let alone solved, in a useful time."""

@@ -23,7 +23,9 @@ A solve runs these stages, all of them sharing one :class:`.budget.Deadline` and
 9. :func:`_strong_milp` — the MILP of :mod:`.strong_model` for the time left, started from the
    best plan (the solver's first incumbent, so its cutoff). Instances whose leg count exceeds
    :data:`.budget.MAX_LEGS` are not handed to it (building and solving them would not finish in a
-   useful time): stage 8 then gets all of the time left, and its plan comes back with its gap.
+   useful time), nor those whose MILP would have less than its least time
+   (:data:`.budget.MILP_SECONDS_PER_LEG`) after stage 8: stage 8 then gets all of the time left, and its
+   plan comes back with its gap.
 
 Stages 2, 4, 6, 7 and 8 serve the min-max objective (eq. 5) only (stage 5's bound on V holds for every
 objective; it proves a plan optimal for min-max only). The pipeline never returns a plan
@@ -153,6 +155,11 @@ class _Solve:
     def milp_fits(self) -> bool:
         """The strong model of this instance is small enough to be built and solved."""
         return leg_count(self.instance) <= self.settings.max_legs
+
+    @property
+    def milp_least_s(self) -> float:
+        """The least time the strong MILP must have left to be started (:data:`.budget.MILP_SECONDS_PER_LEG`)."""
+        return max(MILP_MIN_S, MILP_SECONDS_PER_LEG * leg_count(self.instance))
 
     @property
     def solver_progress(self) -> ProgressHook | None:
@@ -398,11 +405,13 @@ def _regions(run: _Solve) -> None:
 
 def _search(run: _Solve) -> None:
     """The heuristic's local search from the best plan: until it stops gaining, within
-    :data:`.budget.SEARCH_SHARE` of the time left, when the MILP follows; else for all of the time
-    left. Min-max, with a plan, only; never ends the solve."""
+    :data:`.budget.SEARCH_SHARE` of the time left, when the MILP follows (it fits, and the rest would give it
+    :attr:`_Solve.milp_least_s`); else for all of the time left. Min-max, with a plan, only; never ends the
+    solve."""
     if not run.settings.minmax or run.start is None:
         return
-    instance, settings, milp = run.instance, run.settings, run.milp_fits
+    instance, settings = run.instance, run.settings
+    milp = run.milp_fits and run.deadline.share_of_rest(1.0 - SEARCH_SHARE) >= run.milp_least_s
     seconds = run.deadline.share_of_rest(SEARCH_SHARE if milp else 1.0) - SEARCH_MARGIN_S
     if seconds <= 0:
         return
@@ -420,8 +429,7 @@ def _strong_milp(run: _Solve) -> RoutingResult:
     off above it. Skipped, the best plan returned with its gap, when the model is too large or
     less is left than it needs to get going (:data:`.budget.MILP_SECONDS_PER_LEG`); the solver's limit is
     what is left once the model is built. Always ends the solve, never with a slower plan."""
-    least = max(MILP_MIN_S, MILP_SECONDS_PER_LEG * leg_count(run.instance))
-    if not run.milp_fits or run.deadline.expired(least):
+    if not run.milp_fits or run.deadline.expired(run.milp_least_s):
         return run.fall_back()
     instance, settings, start = run.instance, run.settings, run.start
     run.solver.timeLimit = run.deadline.remaining()
