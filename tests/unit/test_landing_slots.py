@@ -232,3 +232,18 @@ def test_a_solver_s_own_bound_on_the_offset_delays_is_never_shown_above_the_boun
         assert hook is not None
         hook(200.0, 170.0)                       # a MILP's (best, bound) report
         assert heard[-1] == (200.0, shown)
+
+
+def test_a_solver_s_worse_plan_or_bound_never_takes_the_solve_s_back_in_the_log():
+    heard: list[tuple[float, float]] = []
+    settings = PipelineSettings("highs", 0.0, lambda: False, on_progress=lambda *pair: heard.append(pair))
+    instance = RoutingInstance(two_rows(100.0), np.zeros(2), np.full(2, 1e5))
+    best = ((0, 1, 2, 3, 4, 0), ())
+    run = pipeline._Solve(instance, settings, Deadline(1.0), None, [], lower=150.0, start=best)
+    hook = run.solver_progress
+    assert hook is not None
+    flown = instance.mission_time(best)
+    hook(flown + 50.0, 120.0)                    # the MILP's root: a worse incumbent, a weaker bound
+    assert heard[-1] == (flown, 150.0)
+    hook(flown - 1.0, 160.0)                     # then better than the solve's own
+    assert heard[-1] == (flown - 1.0, 160.0)

@@ -163,14 +163,18 @@ class _Solve:
 
     @property
     def solver_progress(self) -> ProgressHook | None:
-        """The hook for the MILP solvers' own (best, bound) reports: ``on_progress`` itself, or with landing
-        slots one that reports the bound of the solve instead of theirs (about the offset delays only)."""
+        """The hook for the MILP solvers' own (best, bound) reports. Min-max, it passes on the best plan and
+        bound of the solve where the solver's are worse (its bound starts at its root LP, below the route
+        LP's), so neither ever goes back in the log; with landing slots always the solve's bound (the
+        solver's is about the offset delays only); a weighted objective's reports as they are."""
         hook = self.settings.on_progress
-        if hook is None or not self.instance.spaced:
+        if hook is None or not (self.settings.minmax or self.instance.spaced):
             return hook
 
         def hear(best: float, bound: float) -> None:
-            hook(best, min(bound, self.lower))
+            if self.settings.minmax and self.start is not None:
+                best = min(best, self.instance.mission_time(self.start))
+            hook(best, self.lower if self.instance.spaced else max(bound, self.lower))
         return hear
 
     def report(self, mission: float) -> None:
