@@ -158,7 +158,8 @@ class _Solve:
 
     @property
     def milp_least_s(self) -> float:
-        """The least time the strong MILP must have left to be started (:data:`.budget.MILP_SECONDS_PER_LEG`)."""
+        """The least time the strong MILP must have left to be started
+        (:data:`.budget.MILP_SECONDS_PER_LEG`)."""
         return max(MILP_MIN_S, MILP_SECONDS_PER_LEG * leg_count(self.instance))
 
     @property
