@@ -784,6 +784,14 @@
       <translation>Planejando surtidas e trocas de bateria</translation>
     </message>
     <message>
+      <source>Balancing the other UAVs' routes: the latest of them lands at {best:.2f} min</source>
+      <translation>Equilibrando as rotas dos outros VANTs: o último deles pousa em {best:.2f} min</translation>
+    </message>
+    <message>
+      <source>Best plan {best:.2f} min, proven bound {bound:.2f} min</source>
+      <translation>Melhor plano: {best:.2f} min; limite comprovado: {bound:.2f} min</translation>
+    </message>
+    <message>
       <source>Solving the routing problem with one sortie per UAV</source>
       <translation>Resolvendo o problema de roteamento com uma surtida por VANT</translation>
     </message>
@@ -814,10 +822,6 @@
     <message>
       <source>Row {row} needs {need} min of flight (base → row → base), the longest battery allows {battery} min. Raise MAX_FLIGHT_TIME, choose a BASE closer to the area, or a SWEEP_ANGLE that gives shorter rows.</source>
       <translation>A faixa {row} exige {need} min de voo (base → faixa → base), mas a maior autonomia da bateria permite {battery} min. Aumente MAX_FLIGHT_TIME, escolha uma BASE mais próxima da área ou um SWEEP_ANGLE que gere faixas mais curtas.</translation>
-    </message>
-    <message>
-      <source>Best plan {best:.2f} min, proven bound {bound:.2f} min</source>
-      <translation>Melhor plano: {best:.2f} min; limite comprovado: {bound:.2f} min</translation>
     </message>
     <message>
       <source>No plan flies every row within the batteries ({battery} min of flight at most): raise MAX_FLIGHT_TIME or MAX_UAVS, or choose a BASE closer to the area.</source>

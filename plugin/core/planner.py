@@ -75,6 +75,11 @@ _OBJECTIVE = {"iterative": "minmax", "none": "minmax",
 FEASIBLE = "feasible"
 """The status of a plan whose weighted objective (§3.2) is proven optimal while its mission time V is
 not proven within ``mip_gap`` of its bound: a valid plan, not one proven to fly the shortest mission."""
+HEARD_MISSION, HEARD_BALANCING, HEARD_NOTHING = "mission", "balancing", "nothing"
+"""What a routing round's progress says (:meth:`_Problem.solve_round`): the mission's best plan and proven
+bound (the first round, which fixes the mission time); the latest landing of the UAVs a later balancing
+round re-plans (its plan and bound are of those UAVs only, not the mission's); nothing (one UAV's route
+re-solved over its own rows)."""
 
 
 @dataclass(frozen=True)
@@ -309,9 +314,10 @@ class _Problem:
         return max(self.land_time(slot, tour) for slot, tour in tours.items())
 
     def solve_round(self, slots: list[int], positions: list[int], uav_count: int | None, time_limit_s: float,
-                    objective: str | None = None,
-                    start: dict[int, tuple[int, ...]] | None = None) -> RoutingResult:
-        """Solve eqs. 5–16 for these UAV slots and row positions, from ``start`` tours when given.
+                    objective: str | None = None, start: dict[int, tuple[int, ...]] | None = None,
+                    heard: str = HEARD_MISSION) -> RoutingResult:
+        """Solve eqs. 5–16 for these UAV slots and row positions, from ``start`` tours when given; its
+        progress reported as ``heard`` says (:data:`HEARD_MISSION`).
 
         Tours (of ``start`` and of the result) are in the full numbering: slot k's tour at
         index k of the result, () for slots not launched or not in ``slots``.
@@ -324,7 +330,8 @@ class _Problem:
             local = {node: index for index, node in enumerate(nodes)}
             initial = tuple(tuple(local[node] for node in start.get(slot, ())) for slot in slots)
         objective = objective or _OBJECTIVE[self.options.balancing]
-        hook = self._progress_hook(len(positions) / row_count(self.times.shape[1]))
+        share = len(positions) / row_count(self.times.shape[1])
+        hook = None if heard == HEARD_NOTHING else self._progress_hook(share, heard == HEARD_BALANCING)
         if self.options.formulation == "strong":
             settings = PipelineSettings(self.options.solver, self.options.mip_gap, self.progress.is_canceled,
                                         objective, on_progress=hook, seed=self.options.seed)
@@ -338,8 +345,9 @@ class _Problem:
             full[slot] = tuple(nodes[i] for i in tour)
         return RoutingResult(tuple(full), result.objective_s, result.lower_bound_s, result.status)
 
-    def _progress_hook(self, share: float):
-        """Report a round's progress: its share of the bar filled as bound / best plan → 1."""
+    def _progress_hook(self, share: float, balancing: bool = False):
+        """Report a round's progress: its share of the bar filled as bound / best plan → 1; the message the
+        mission's best plan and bound, or (``balancing``) the latest landing of the UAVs being balanced."""
         start = self.progress.fraction
         span = (0.95 - start) * min(max(share, 0.0), 1.0)
 
@@ -347,9 +355,12 @@ class _Problem:
             if not (np.isfinite(best) and np.isfinite(bound)) or best <= 0:
                 return
             closed = min(max(bound / best, 0.0), 1.0)
+            if balancing:
+                message = tr("Balancing the other UAVs' routes: the latest of them lands at {best:.2f} min")
+            else:
+                message = tr("Best plan {best:.2f} min, proven bound {bound:.2f} min")
             self.progress.report(start + span * closed,
-                                 tr("Best plan {best:.2f} min, proven bound {bound:.2f} min").format(
-                                     best=minutes(best), bound=minutes(max(bound, 0.0))))
+                                 message.format(best=minutes(best), bound=minutes(max(bound, 0.0))))
         return hear
 
     def raise_if_unsolved(self, result: RoutingResult) -> None:
@@ -440,7 +451,8 @@ class _Problem:
             else:
                 share = LATER_ROUND_SHARE
             result = self.solve_round(slots, positions, uav_count, _round_time(self.budget, share),
-                                      start=previous if first is not None else None)
+                                      start=previous if first is not None else None,
+                                      heard=HEARD_MISSION if first is None else HEARD_BALANCING)
             tours = self.launched(result)
             if first is None:
                 self.raise_if_unsolved(result)
@@ -467,7 +479,7 @@ class _Problem:
         """The quickest tour for ``slot`` over the rows of ``tour`` (never slower than ``tour``)."""
         positions = sorted({position_of(node) for node in tour if node != BASE_NODE})
         result = self.solve_round([slot], positions, None, _round_time(self.budget, POLISH_SHARE), "minmax",
-                                  start={slot: tour})
+                                  start={slot: tour}, heard=HEARD_NOTHING)
         better = result.tours[slot]
         if better and self.land_time(slot, better) < self.land_time(slot, tour):
             return better

@@ -2,6 +2,7 @@
 words, cancelling. Every plan is checked by the independent validator."""
 
 import os
+import re
 import threading
 import time
 from math import ceil, hypot
@@ -18,6 +19,7 @@ from helpers import (
     RecordingProgress,
     example_times,
     field_fleet,
+    ragged,
     rectangle,
     row_times,
     triangle,
@@ -167,6 +169,26 @@ def test_progress_is_reported_in_order_and_ends_complete():
     assert plan.uavs_used == 2
     assert recorder.fractions == sorted(recorder.fractions)
     assert recorder.fractions[0] == 0.0 and recorder.fractions[-1] == 1.0
+
+
+def test_the_log_shows_the_mission_s_plan_and_bound_and_never_a_sub_problem_s_as_the_mission_s():
+    # round 1 fixes the mission time: its best plan only falls, its bound only rises and ends at the one
+    # proven; the later rounds re-plan the other UAVs below it and say so (their figures are not the
+    # mission's), and the critical UAV's own route, re-solved alone, says nothing
+    recorder = RecordingProgress()
+    plan = plan_mission(ragged(12, 3), (-200.0, -100.0), field_fleet(3), SolveOptions(time_limit_s=10),
+                        recorder)
+    messages = [message for _, message in recorder.seen if message]
+    first, second = (messages.index(f"Solving the routing problem, round {n}") for n in (1, 2))
+    shown = [tuple(map(float, re.fullmatch(r"Best plan ([\d.]+) min, proven bound ([\d.]+) min", message)
+                       .groups())) for message in messages[first + 1:second]]
+    assert shown and all(b <= a for (a, _), (b, _) in zip(shown, shown[1:]))
+    assert all(b >= a for (_, a), (_, b) in zip(shown, shown[1:]))
+    assert shown[-1][1] == pytest.approx(plan.lower_bound_s / 60, abs=0.005)
+    later = [message for message in messages[second + 1:] if not message.startswith("Solving the routing")]
+    assert later[-1] == "Building the plan"
+    balancing = later[:-1]
+    assert balancing and all(message.startswith("Balancing the other UAVs' routes") for message in balancing)
 
 
 def test_a_row_longer_than_any_battery_is_named_with_both_figures():

@@ -197,20 +197,31 @@ class _Solve:
 
     def result(self, tours: Tours, status: str, bound: float | None) -> RoutingResult:
         """``tours`` with their mission time, ``bound`` (on V) and ``status``; min-max, "optimal" once the
-        gap on V is closed (a weighted objective is not proven by a closed gap on V)."""
+        gap on V is closed (a weighted objective is not proven by a closed gap on V); :meth:`announced`."""
         mission = self.instance.mission_time(tours)
         if bound is None or not isfinite(bound):
             return RoutingResult(tours, mission, None, status)
-        result = RoutingResult(tours, mission, min(bound, mission), status)
+        result = self.announced(RoutingResult(tours, mission, min(bound, mission), status))
         closed = result.gap is not None and result.gap <= TOLERANCE
         if self.settings.minmax and status == TIME_LIMIT and closed:
             return RoutingResult(tours, mission, result.lower_bound_s, OPTIMAL)
         return result
 
+    def announced(self, result: RoutingResult) -> RoutingResult:
+        """``result``, its bound reported with its plan when higher than the one reported so far (the
+        stage that proved it may not have said so)."""
+        if result.objective_s is not None and result.lower_bound_s is not None and \
+                result.lower_bound_s > self.lower:
+            self.lower = result.lower_bound_s
+            self.report(result.objective_s)
+        return result
+
     def with_bound(self, result: RoutingResult) -> RoutingResult:
         """``result`` with the bound so far when that one is higher."""
-        if not result.tours or (result.lower_bound_s is not None and result.lower_bound_s >= self.lower):
+        if not result.tours:
             return result
+        if result.lower_bound_s is not None and result.lower_bound_s >= self.lower:
+            return self.announced(result)
         return self.result(result.tours, result.status, self.lower)
 
     def exact(self, result: RoutingResult) -> RoutingResult | None:
