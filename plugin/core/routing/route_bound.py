@@ -54,9 +54,8 @@ proof depends on them.
 to n·δ, so the LP's threshold can sit a few δ below the optimum, and so can every node's LP of a
 branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on over
 grids of δ' = δ/4 and δ/16 (:data:`REFINE_FACTOR`, while the DP stays within :data:`FINE_CELLS`), each
-bisecting from the bound proven so far up to the plan.
-Every grid's certificate is the one above, so each T it proves is a valid bound. Where the caps set the
-grids (δ = 4δ'), a finer grid is never weaker:
+bisecting from the bound proven so far up to the plan. Every grid's certificate is the one above, so each
+T it proves is a valid bound. Where the caps set the grids (δ = 4δ'), a finer grid is never weaker:
 
     Σ ⌊t/δ⌋ = Σ ⌊⌊t/δ'⌋/4⌋ ≤ ⌊Σ ⌊t/δ'⌋/4⌋ ≤ ⌊⌊c/δ'⌋/4⌋ = ⌊c/δ⌋,                              (eq. 58)
 
@@ -131,8 +130,8 @@ REFINE_FACTOR = 4
 REFINEMENTS = 2
 """Finer grids of a refined search, at most (on survey-40x7 a third, 100 000 units, proved no higher T)."""
 FINE_CELLS = 2_600_000
-"""A finer grid only while its units times the passes stay within this (the pair DP keeps three tables
-of that many cells, 8 bytes each: about 60 MB)."""
+"""A finer grid only while its units times the passes stay within this (the pair DP keeps three tables of
+twice that many cells with their padding, 8 bytes each: at most about 125 MB, while the DP runs)."""
 REFINED_BISECTION_GAP = 1e-5
 """Relative width at which the bisection of a finer grid stops."""
 MAX_CELLS = 4_000_000
