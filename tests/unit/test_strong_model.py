@@ -29,9 +29,9 @@ from uavcoverage.plugin.core.errors import PlanningError
 from uavcoverage.plugin.core.mission.fleet import Fleet
 from uavcoverage.plugin.core.mission.validate import validate_plan
 from uavcoverage.plugin.core.planner import SolveOptions, plan_mission
-from uavcoverage.plugin.core.routing import pipeline
+from uavcoverage.plugin.core.routing import pipeline, strong_model
 from uavcoverage.plugin.core.routing.backends import SolveOutcome
-from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
+from uavcoverage.plugin.core.routing.bounds import count_bounds, mission_lower_bound
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.instance import NO_SOLUTION
 from uavcoverage.plugin.core.routing.paper_model import solve_paper_model
@@ -207,6 +207,34 @@ def test_canonical_order_is_never_slower_and_is_what_the_symmetry_cuts_want():
         return min((node + 1) // 2 for node in tour[1:-1]) if tour else 99
 
     assert first_row(ordered[0]) < first_row(ordered[1]) or not ordered[1]
+
+
+def _strong_model(rows_count):
+    """The strong model of ``rows_count`` rows for four identical UAVs (symmetry cuts on), with a plan."""
+    rows, base, fleet = rectangle(rows_count, 100.0 * rows_count), (-100.0, 50.0), \
+        Fleet.uniform(4, 10.0, 3600.0, 2, 100.0)
+    _, instance = geometric(rows, base, fleet)
+    tours = canonical_tours(instance, heuristic_tours(instance))
+    model = strong_model._StrongModel(instance, "minmax", 0.0, count_bounds(instance),
+                                      instance.mission_time(tours))
+    return model, tours
+
+
+@pytest.mark.parametrize("rows_count", [8, 24])
+def test_the_model_holds_a_few_nonzeros_per_leg_whatever_the_rows(rows_count):
+    # each constraint on "UAV k flies row r" once held the 2R legs into r: nonzeros grew as R per leg
+    model, _ = _strong_model(rows_count)
+    nonzeros = sum(len(constraint) for constraint in model.problem.constraints.values())
+    assert nonzeros <= 14 * strong_model.leg_count(model.instance)
+
+
+@pytest.mark.parametrize("rows_count", [8, 24])
+def test_the_mip_start_gives_every_column_a_value_that_meets_every_constraint(rows_count):
+    model, tours = _strong_model(rows_count)
+    model.set_start(tours)
+    unset = [var.name for var in model.problem.variables() if var.varValue is None]
+    broken = [name for name, constraint in model.problem.constraints.items() if not constraint.valid(1e-6)]
+    assert unset == [] and broken == []
 
 
 def spy(monkeypatch, name):

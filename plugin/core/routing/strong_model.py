@@ -10,6 +10,12 @@ reversed (o = 1), and the binaries are the legs between passes, per UAV slot k:
   entered there and flown reversed): the diagonal legs are simply not in the model.
 - ``z[k]``: UAV k launches (Σ go = z ≤ 1, eq. 15 with m = Σ z); ``V`` the mission time (eq. 5);
   ``u[r]`` the MTZ order of the rows (eq. 11, in its Desrochers–Laporte lifted form).
+- ``flies[k, r]`` (continuous, 0–1): the legs into row r on UAV k, summed once; every constraint on
+  "UAV k flies row r" reads it. Written out in each of them (as it was), that sum of 2R legs made the
+  nonzeros grow as R³ per UAV: rect-40 of the bench had 1.18 M, 248 k with the column. HiGHS 1.16
+  computes an analytic centre at the root node with an IPM that neither its time limit nor its
+  callbacks stop; on the dense model it took 33 s (presolve 7.4 s), and a MILP started with 28 s left
+  ran 43 s. With the column it takes 4.9 s (presolve 2.3 s).
 
 Constraints: every row flown once (eqs. 9 and 12 together); a UAV leaves every pass it
 enters (eq. 10); T_k = d_k·z_k + Σ leg times ≤ V (eqs. 6–7); flight ≤ L_k·z_k (eq. 8); a row
@@ -116,6 +122,7 @@ class _StrongModel:
             self._add_times(k)
             self._add_battery(k)
             self._add_launch(k)
+            self._add_flies(k)
             self._add_flow(k)
         self._add_row_coverage()
         self._add_two_cycle_cuts()
@@ -156,7 +163,7 @@ class _StrongModel:
             self.out_of[k, r, o].append(var)
             self.pair.setdefault((r, q), []).append(var)
             self.both_ways.setdefault((k, min(r, q), max(r, q)), []).append(var)
-        self.flown = {(k, r): pulp.lpSum(self.into[k, r, 0] + self.into[k, r, 1])
+        self.flown = {(k, r): new_variable(self.problem, f"flies_{k}_{r}", 0, 1)
                       for k in range(self.instance.slot_count) for r in range(self.rows)}
 
     def _build_flights(self) -> None:
@@ -207,6 +214,13 @@ class _StrongModel:
         self.problem += leaves == z[k], f"launch_{k}"
         if k > 0:
             self.problem += z[k] <= z[k - 1], f"launch_order_{k}"
+
+    def _add_flies(self, k: int) -> None:
+        """``flown[k, r]`` = the legs into row r on UAV k: one column for the sum that the row, launch,
+        2-cycle, ceiling and symmetry rows share (each of them would otherwise hold all 2R legs)."""
+        for r in range(self.rows):
+            self.problem += (self.flown[k, r] == pulp.lpSum(self.into[k, r, 0] + self.into[k, r, 1]),
+                             f"flies_{k}_{r}")
 
     def _add_flow(self, k: int) -> None:
         """Eq. 10 for UAV k: it leaves every pass it enters; and it flies a row only if launched."""
@@ -284,7 +298,7 @@ class _StrongModel:
 
     def set_start(self, tours: tuple[tuple[int, ...], ...]) -> None:
         """Give every variable the value of these tours (a MIP start; the solver checks it)."""
-        for group in (self.go, self.home, self.x):
+        for group in (self.go, self.home, self.x, self.flown):
             for var in group.values():
                 var.setInitialValue(0)
         for k, tour in enumerate(tours):
@@ -292,6 +306,7 @@ class _StrongModel:
             passes = [self._pass(tour[i]) for i in range(1, len(tour) - 1, 2)]
             for position, (r, _) in enumerate(passes, start=1):
                 self.order[r].setInitialValue(position)
+                self.flown[k, r].setInitialValue(1)
             if passes:
                 self.go[(k, *passes[0])].setInitialValue(1)
                 self.home[(k, *passes[-1])].setInitialValue(1)
