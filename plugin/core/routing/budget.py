@@ -32,11 +32,12 @@ SEARCH_MARGIN_S = 0.05
 """The local search stops this early: its last step and the answer must still end within the limit."""
 MILP_MIN_S = 0.05
 """With no more time left the MILP is not built: HiGHS would stop before its presolve ends."""
-MILP_SECONDS_PER_LEG = 4e-4
-"""Least time, per leg binary, the strong MILP must have left to be worth starting: on the turn-aware tri-60
-(58 560 legs, this 2-core machine) building the model took 6–9 s, and HiGHS, given 4 s, took 15 s more
-(handing the model over, presolve and root LP, which its callbacks cannot interrupt) and found no plan; with
-less time left the MILP only overran the limit (a 60 s pipeline ended at 65.7 s)."""
+MILP_SECONDS_PER_LEG = 6e-4
+"""Least time, per leg binary, the strong MILP must have left to be worth starting: what it takes before
+HiGHS can stop. On the turn-aware tri-60 (58 560 legs, 830 k nonzeros, this 2-core machine) building took
+3.0 s, presolve 5.2 s and the root node's analytic centre 24.1 s (an IPM that neither HiGHS's time limit
+nor its callbacks stop): 5.5e-4 s per leg; rect-40 of the bench, 4.1e-4. Started with less left, the MILP
+found no plan and only overran the limit (a 60 s pipeline ended at 65.7 s)."""
 MAX_LEGS = 60_000
 """Largest number of leg binaries handed to the MILP (M·R·(R − 1)·2 with eqs. 13–14): a larger model
 would not even be built, let alone solved, in a useful time."""
