@@ -21,6 +21,11 @@ follow only shorten the other routes. Each solve runs in a child process, killed
 independent validator. Times are wall-clock from the call: first plan and final plan from the
 solvers' incumbent callbacks, proof when the solve ends proven. Writes bench/REPORT.md (or
 bench/REPORT-quick.md with --quick).
+
+The report also holds issue 20's targets for the lower bound: the first on these instances (ours' own
+proven gap at the limit, and the seconds until it was ≤ 2 %), then the headline of
+bench/REPORT-bound-turn.md quoted (its turn-aware instances of 40–109 rows and the 40-row, 7-UAV survey;
+``bench/route_bound.py --turn-aware`` writes it).
 """
 from __future__ import annotations
 
@@ -60,6 +65,10 @@ from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_
 
 INSTANCES = REPO / "bench" / "instances"
 FIVE_S = 5.0
+TARGET_GAP = 0.02
+TARGET_ROWS, TARGET_UAVS = 100, 10
+"""Issue 20's first target: a proven gap ≤ 2 % at 60 s on every instance up to 100 rows × 10 UAVs."""
+TURN_AWARE_REPORT = "REPORT-bound-turn.md"
 OVERRUN_S = 30.0
 TOLERANCE = 1e-6
 
@@ -105,6 +114,11 @@ class Timeline:
     def reached(self, value: float) -> float | None:
         return next((t for t, best, _ in self.points if best <= value * (1 + TOLERANCE)), None)
 
+    def within(self, gap: float) -> float | None:
+        """Seconds until the best plan was first proven within ``gap`` (relative) of the bound."""
+        return next((t for t, best, bound in self.points
+                     if np.isfinite(best) and best - bound <= gap * best * (1 + TOLERANCE)), None)
+
     def best_by(self, seconds: float) -> float | None:
         values = [best for t, best, _ in self.points if t <= seconds and np.isfinite(best)]
         return min(values) if values else None
@@ -140,6 +154,8 @@ def run_milp(solver, instance, limit: float) -> dict:
            "elapsed": elapsed, "first": timeline.first_plan(), "five": timeline.best_by(FIVE_S)}
     out["final"] = timeline.reached(result.objective_s) if result.objective_s is not None else None
     out["proof"] = elapsed if result.status == "optimal" else None
+    closed = result.gap is not None and result.gap <= TARGET_GAP + 1e-12
+    out["to_target_gap"] = timeline.within(TARGET_GAP) or (elapsed if closed else None)
     return out
 
 
@@ -264,7 +280,8 @@ def isolated(method, instance, limit: float) -> dict:
     if outcome is not None:
         return outcome
     return {"tours": (), "status": "killed", "bound": None, "gap": None,
-            "elapsed": time.monotonic() - started, "first": None, "five": None, "final": None, "proof": None}
+            "elapsed": time.monotonic() - started, "first": None, "five": None, "final": None, "proof": None,
+            "to_target_gap": None}
 
 
 def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
@@ -354,6 +371,34 @@ def targets(records: list[dict], limit: float) -> list[str]:
     return lines
 
 
+def bound_targets(records: list[dict], limit: float) -> list[str]:
+    """Issue 20's targets: the first on these instances (ours, its own plan and bound at ``limit``), and the
+    headline of the turn-aware report, which holds its other instances and the second target."""
+    sized = [r for r in records if r["rows"] <= TARGET_ROWS and r["uavs"] <= TARGET_UAVS]
+    met = [r for r in sized if r["ours"]["gap"] is not None and r["ours"]["gap"] <= TARGET_GAP + 1e-12]
+    missed = [f"{r['name']} {pct(r['ours']['gap'])}" for r in sized if r not in met]
+    beyond = [f"{r['name']} ({r['rows']} rows × {r['uavs']}: {pct(r['ours']['gap'])})" for r in records
+              if r not in sized]
+    times = [r["ours"]["to_target_gap"] for r in met]
+    lines = [f"1. **Proven gap ≤ 2 % at 60 s on every instance up to {TARGET_ROWS} rows × {TARGET_UAVS} "
+             f"UAVs** (these instances, straight legs) — "
+             f"{'MET' if not missed and limit <= 60 else 'NOT MET'} "
+             f"(time limit {limit:g} s): {len(met)} of {len(sized)}"
+             + (f"; not met: {', '.join(missed)}" if missed else "")
+             + (f"; seconds to a gap ≤ 2 %: median {fmt(statistics.median(times))}, max {fmt(max(times))}"
+                if times else "")
+             + (f". Beyond that size, shown but not counted: {', '.join(beyond)}" if beyond else "") + "."]
+    turn = REPO / "bench" / TURN_AWARE_REPORT
+    if turn.exists():
+        text = turn.read_text(encoding="utf-8").splitlines()
+        run = next((line for line in text if line.startswith("Run ")), "")
+        quoted = [line for line in text if line.startswith("- **Target")]
+        lines.append(f"\nThe turn-aware instances of 40–109 rows and survey-40x7 (40 rows × 7 UAVs), from "
+                     f"bench/{TURN_AWARE_REPORT} ({run.split(' on ')[0].removeprefix('Run ')}):\n")
+        lines += quoted
+    return lines
+
+
 def report(records: list[dict], limit: float, ortools_limit: float, quick: bool) -> str:
     from importlib.metadata import version
 
@@ -368,23 +413,28 @@ def report(records: list[dict], limit: float, ortools_limit: float, quick: bool)
               f"`bench/run.py{' --quick' if quick else ''} --time-limit {limit:g}`; see its docstring "
               f"for the method.")
     legend = ("V = mission time (s) of the validated plan; LB = proven lower bound (s); times in s from "
-              "the call: first plan / final plan / proof; ours at 5 s = the best plan ours had found 5 s "
+              "the call: first plan / final plan / proof, to 2 % = until ours proved a gap ≤ 2 %; ours at "
+              "5 s = the best plan ours had found 5 s "
               "into the call. Ratios: V ours ÷ V paper, V ours ÷ V OR-Tools, ours at 5 s ÷ V OR-Tools, "
               "proof time paper ÷ ours.")
-    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof "
+    columns = ("| instance | R | M | O | t_s min | ours V | LB | gap | first | final | proof | to 2 % "
                "| ours at 5 s | paper V | paper gap | paper first | paper final | paper proof "
                "| OR-Tools V | OR-Tools final | ours/paper | ours/OR | 5 s/OR | proof speed-up |")
     out = [f"# Routing benchmark{' (quick subset)' if quick else ''} — issue 6", "", header, "",
            "## Against the targets of the issue", ""]
     out += targets(records, limit)
+    out += ["", "## Against the targets of issue 20 (the lower bound)", ""]
+    out += bound_targets(records, limit)
     out += ["", "## Per instance", "", legend, "", columns,
-            "|---|" + "---:|" * 22]
+            "|---|" + "---:|" * 23]
     for r in records:
         o, p, g = r["ours"], r["paper"], r["ortools"]
         speedup = ratio(p["proof"], o["proof"]) if p["proof"] is not None and o["proof"] is not None else "–"
         out.append(f"| {r['name']} | {r['rows']} | {r['uavs']} | {r['operators']} | {r['setup_min']:g} | "
                    f"{fmt(o['mission'], 1)} | {fmt(o['bound'], 1)} | {pct(o['gap'])} | {fmt(o['first'])} | "
-                   f"{fmt(o['final'])} | {fmt(o['proof'])} | {fmt(o['five'], 1)} | {fmt(p['mission'], 1)} | "
+                   f"{fmt(o['final'])} | {fmt(o['proof'])} | {fmt(o.get('to_target_gap'))} | "
+                   f"{fmt(o['five'], 1)} | "
+                   f"{fmt(p['mission'], 1)} | "
                    f"{pct(p['gap'])} | "
                    f"{fmt(p['first'])} | {fmt(p['final'])} | {fmt(p['proof'])} | {fmt(g['mission'], 1)} | "
                    f"{fmt(g['final'])} | {ratio(o['mission'], p['mission'])} | "
