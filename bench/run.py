@@ -124,8 +124,10 @@ class Timeline:
         return min(values) if values else None
 
 
-def check(rows, base, fleet, times, tours, status, bound) -> tuple[float | None, list[str]]:
-    """Build the plan of ``tours`` and validate it with ``times``; (mission time, problems)."""
+def check(rows, base, fleet, times, tours, status, bound, geometric: bool) -> tuple[float | None, list[str]]:
+    """Build the plan of ``tours`` and validate it with ``times``; (mission time, problems). The flown line is
+    checked against the flight times only where those come from the geometry (``geometric``): the paper's
+    worked examples give their own times, which no line flies."""
     launched = {slot: tour for slot, tour in enumerate(tours) if tour}
     if not launched:
         return None, ["no plan"]
@@ -142,7 +144,7 @@ def check(rows, base, fleet, times, tours, status, bound) -> tuple[float | None,
     def leg_time(route, a, b):
         return float(times[slot_of[route.launch_order], node(a), node(b)])
 
-    report = validate_plan(plan, rows, fleet, leg_time)
+    report = validate_plan(plan, rows, fleet, leg_time, check_flown=geometric)
     return report.mission_time_s, list(report.problems)
 
 
@@ -295,7 +297,7 @@ def solve_all(paths, limit: float, ortools_limit: float) -> list[dict]:
                                        ("ortools", ortools, ortools_limit)):
             outcome = isolated(method, instance, seconds)
             mission, problems = check(rows, base, fleet, times, outcome["tours"], outcome["status"],
-                                      outcome["bound"])
+                                      outcome["bound"], geometric="given_times" not in data)
             outcome.pop("tours")
             outcome.update(mission=mission, problems=problems)
             record[label] = outcome
