@@ -259,8 +259,8 @@ def test_compaction_leaves_plans_without_a_battery_bound_route_alone():
     assert [route.seq for route in search.plan] == before
 
 
-def test_a_stale_search_widens_its_ruins_after_one_round_per_row():
-    # 30 rows over 6 UAVs: ruins of 2-8 rows until 30 rounds have gone without a new best, then of up to
+def test_a_stale_search_widens_its_ruins_after_two_rounds_per_row():
+    # 30 rows over 6 UAVs: ruins of 2-8 rows until 60 rounds have gone without a new best, then of up to
     # 2 * 30 / 6 = 10 rows, the 90-round stale limit ending the run
     _, _, _, search = descended_search(3600.0)
     rounds = _RuinAndRecreate(search)
@@ -279,8 +279,8 @@ def test_a_stale_search_widens_its_ruins_after_one_round_per_row():
     last_gain = fresh[-1] if fresh else 0
     stale = ruined[last_gain:]
     assert len(stale) == 3 * rows                                     # the run ended on its stale limit
-    assert not any(wide for wide, _, _ in stale[:rows])
-    assert all(wide for wide, _, _ in stale[rows:])
+    assert not any(wide for wide, _, _ in stale[:2 * rows])
+    assert all(wide for wide, _, _ in stale[2 * rows:])
     assert max(size for wide, size, _ in ruined if not wide) <= 8
     wide_sizes = [size for wide, size, _ in ruined if wide]
     assert max(wide_sizes) > 8 and max(wide_sizes) <= 2 * rows // launched

@@ -5,11 +5,13 @@ one by one or in pairs where they add the least flight without landing after the
 mission time; the local search (:mod:`.local_search`) then descends again, and the search goes
 on from the result if it is not much worse than the best plan (threshold acceptance).
 
-A search that has gone one round per row without a new best widens (:data:`_WIDE_AFTER`): its ruins
+A search that has gone two rounds per row without a new best widens (:data:`_WIDE_AFTER`): its ruins
 take out up to two routes' worth of rows and it goes on from plans up to :data:`_WIDE_THRESHOLD` above
 the best. Small ruins cannot leave a plan whose UAVs each fly a region of their own when a better plan
 redraws the regions (convex-80 of bench/turn_aware.py: 1686.2 s for 260 s without a gain; widened,
-1666–1669 s on the seeds where it escapes).
+1666–1669 s on the seeds where it escapes). Not sooner: widened after one round per row, the 4-s plan of
+the straight-leg concave-45 (55 rows) was 762.6 s where the narrow search finds 741.3 s, above OR-Tools'
+751.8 s after 20 s; after two, it finds 741.3 s again, and convex-80 (turn-aware) plans 1667.9 s at 60 s.
 """
 from __future__ import annotations
 
@@ -24,7 +26,7 @@ _STALE_ROUNDS = 3
 """Ruin-and-recreate rounds without gain, per row, before the search stops early."""
 _THRESHOLD = 0.003
 """Ruin and recreate goes on from plans whose latest landing is at most 0.3 % above the best."""
-_WIDE_AFTER = 1
+_WIDE_AFTER = 2
 """Rounds without gain, per row, after which the search widens (of :data:`_STALE_ROUNDS` in all)."""
 _WIDE_THRESHOLD = 0.009
 """The threshold of a widened search: plans landing at most 0.9 % above the best."""
