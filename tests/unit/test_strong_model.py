@@ -209,6 +209,12 @@ def test_canonical_order_is_never_slower_and_is_what_the_symmetry_cuts_want():
     assert first_row(ordered[0]) < first_row(ordered[1]) or not ordered[1]
 
 
+def _constraints(problem):
+    """The constraints of a PuLP problem: a method returning a list in PuLP 4, a dict by name before."""
+    constraints = problem.constraints
+    return constraints() if callable(constraints) else list(constraints.values())
+
+
 def _strong_model(rows_count):
     """The strong model of ``rows_count`` rows for four identical UAVs (symmetry cuts on), with a plan."""
     rows, base, fleet = rectangle(rows_count, 100.0 * rows_count), (-100.0, 50.0), \
@@ -224,7 +230,7 @@ def _strong_model(rows_count):
 def test_the_model_holds_a_few_nonzeros_per_leg_whatever_the_rows(rows_count):
     # each constraint on "UAV k flies row r" once held the 2R legs into r: nonzeros grew as R per leg
     model, _ = _strong_model(rows_count)
-    nonzeros = sum(len(constraint) for constraint in model.problem.constraints.values())
+    nonzeros = sum(len(constraint) for constraint in _constraints(model.problem))
     assert nonzeros <= 14 * strong_model.leg_count(model.instance)
 
 
@@ -233,7 +239,7 @@ def test_the_mip_start_gives_every_column_a_value_that_meets_every_constraint(ro
     model, tours = _strong_model(rows_count)
     model.set_start(tours)
     unset = [var.name for var in model.problem.variables() if var.varValue is None]
-    broken = [name for name, constraint in model.problem.constraints.items() if not constraint.valid(1e-6)]
+    broken = [constraint.name for constraint in _constraints(model.problem) if not constraint.valid(1e-6)]
     assert unset == [] and broken == []
 
 
