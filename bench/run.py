@@ -157,7 +157,8 @@ def run_milp(solver, instance, limit: float) -> dict:
     out["final"] = timeline.reached(result.objective_s) if result.objective_s is not None else None
     out["proof"] = elapsed if result.status == "optimal" else None
     closed = result.gap is not None and result.gap <= TARGET_GAP + 1e-12
-    out["to_target_gap"] = timeline.within(TARGET_GAP) or (elapsed if closed else None)
+    heard = timeline.within(TARGET_GAP)
+    out["to_target_gap"] = heard if heard is not None else (elapsed if closed else None)
     return out
 
 
