@@ -27,7 +27,7 @@ from uavcoverage.plugin.core.routing.graph import path_time
 from uavcoverage.plugin.core.routing.instance import OPTIMAL, RoutingInstance
 from uavcoverage.plugin.core.routing.landing import landing_offsets, offsets_against
 from uavcoverage.plugin.core.routing.pipeline import PipelineSettings, solve_by_pipeline
-from uavcoverage.plugin.core.routing.route_bound import route_lower_bound
+from uavcoverage.plugin.core.routing.route_bound import route_bound_details, route_lower_bound
 
 SLACK = 1e-9
 
@@ -84,6 +84,17 @@ def test_the_bounds_with_landing_slots_stay_below_the_best_spaced_plan_and_above
     bound = route_lower_bound(spaced, upper)
     assert combinatorial <= bound <= optimum * (1 + SLACK)
     assert route_lower_bound(unspaced, upper) <= bound * (1 + 1e-4)     # both bisect to 1e-4 of T
+
+
+def test_with_landing_slots_the_refined_search_goes_on_over_finer_grids():
+    # the landing positions (eq. 57) are priced on grids only: the refined search keeps its finer grids of
+    # eq. 58 there, each no weaker than the one before and none above the best spaced plan
+    rng = np.random.default_rng(1)
+    times, delays, batteries = rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4)
+    spaced = offset_instance(times, delays, batteries, 20.0)
+    first, refined = route_bound_details(spaced, 1000.0), route_bound_details(spaced, 1000.0, refine=True)
+    assert refined.refined >= 2 and not refined.in_seconds
+    assert first.bound <= refined.bound <= spaced_optimum(times, delays, batteries, 20.0, True) * (1 + SLACK)
 
 
 def two_rows(length_s: float) -> np.ndarray:

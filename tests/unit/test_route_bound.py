@@ -20,6 +20,7 @@ from uavcoverage.plugin.core.errors import SolveCancelled
 from uavcoverage.plugin.core.routing import pipeline
 from uavcoverage.plugin.core.routing.backends import SolveOutcome
 from uavcoverage.plugin.core.routing.bounds import mission_lower_bound
+from uavcoverage.plugin.core.routing.budget import TOLERANCE
 from uavcoverage.plugin.core.routing.held_karp import tour_table
 from uavcoverage.plugin.core.routing.heuristic import heuristic_tours
 from uavcoverage.plugin.core.routing.instance import NO_SOLUTION, RoutingInstance
@@ -77,6 +78,8 @@ def test_the_route_bound_never_exceeds_the_optimum_and_never_falls_below_the_com
     refined = route_lower_bound(instance, upper, refine=True)
     assert refined >= bound >= combinatorial
     assert refined <= optimum * (1 + SLACK)
+    if optimum < inf:             # searched from the optimum itself: its first trial in seconds is just below it
+        assert route_lower_bound(instance, optimum, refine=True) <= optimum * (1 + SLACK)
 
 
 @pytest.mark.parametrize("rows", [rectangle(9), ragged(12, 3), triangle(10)])
@@ -107,16 +110,28 @@ def test_the_route_bound_sees_far_rows_the_work_totals_miss():
     assert mission_lower_bound(instance) * 1.2 < bound <= optimum * (1 + SLACK)
 
 
-def test_finer_grids_lift_the_bound_the_floors_of_the_first_grid_hold_down():
-    # the instance above: on the first grid (δ = 0.5 s) the LP stops 1.4 s below the optimum; the finer
-    # grids of eq. 58 close all but a few hundredths of a second of it, and never pass it
+def test_the_search_in_seconds_lifts_the_bound_the_floors_of_the_first_grid_hold_down():
+    # the instance above: on the first grid (δ = 0.5 s) the LP stops 1.4 s below the optimum; priced in
+    # seconds (eq. 59) it closes all but a thousandth of a second of it (its bisection's width), and never
+    # passes it
     rng = np.random.default_rng(1)
     instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4))
     first, optimum = route_bound_details(instance, 1000.0), partition_optimum(instance)
     refined = route_bound_details(instance, 1000.0, refine=True)
-    assert first.refined == 0 and refined.refined >= 2
+    assert not first.in_seconds and refined.in_seconds and refined.refined == 0
     assert first.bound < optimum - 1.0
-    assert optimum - 0.1 < refined.bound <= optimum * (1 + SLACK)
+    assert optimum - 0.002 < refined.bound <= optimum * (1 + SLACK)
+
+
+def test_the_search_in_seconds_proves_an_optimal_plan_optimal_where_the_grid_cannot():
+    # five rows, two slots, random asymmetric legs: searched from the optimum itself, the grid's LP stops a
+    # tenth of a second short of it; the first trial in seconds, just below it, is proven at once
+    rng = np.random.default_rng(0)
+    instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 11, 11)), np.array([0.0, 10.0]), np.full(2, 1e4))
+    optimum = partition_optimum(instance)
+    grid, seconds = route_bound_details(instance, optimum), route_bound_details(instance, optimum, refine=True)
+    assert grid.bound < optimum - 0.05
+    assert seconds.bound == pytest.approx(optimum / (1 + TOLERANCE), rel=1e-12)
 
 
 def test_the_route_bound_stops_when_told_with_the_combinatorial_bound():

@@ -18,8 +18,10 @@ and every other predecessor of q (b included); forcing (r, ⌂) forbids every ro
 every row before q. So a
 node's walks are those of Ω_k(T) with some legs removed, priced by the same DP (:class:`.route_bound.
 PairPricer`) over costs where those legs are infinite (:meth:`Branching.edit`), and every tour of a plan of
-the node is such a walk. The certificate of :mod:`.route_bound` at the node's LP therefore proves that the
-node has no plan with V ≤ T: the node is closed.
+the node is such a walk. The walks priced are those in seconds of eq. 59 (:mod:`.exact_walks`: elementary,
+within their caps in seconds, searched under that DP's bound), so the grid's floors do not weaken a node's
+LP. The certificate of :mod:`.route_bound` at the node's LP therefore proves that the node has no plan with
+V ≤ T: the node is closed.
 
 **Branching (eq. 52).** At a node whose LP has a point λ:
 
@@ -176,7 +178,7 @@ def branch_and_price(instance: RoutingInstance, tours: Tours, lower_s: float, ga
         return Proof(lower_s, tours, 0, mission <= lower_s * (1 + gap))
     nodes = [0]
     try:
-        search = WalkSearch(instance, mission, stop, pairs=True)
+        search = WalkSearch(instance, mission, stop, pairs=True, in_seconds=True)
         while True:
             trial = mission / (1 + gap)
             better = _tree(search, trial, stop, nodes)
@@ -200,7 +202,7 @@ class _Undecided(Exception):
 def _tree(search: WalkSearch, trial: float, stop: Callable[[], bool], solved: list[int]) -> Tours | None:
     """Depth first over the nodes at T = ``trial``: a plan with V ≤ T, or None when every node closed
     (``solved[0]`` counts the nodes solved)."""
-    units = search.cap_units(trial)
+    units = search.limits(trial)
     stack = [Branching()]
     while stack:
         node = stack.pop()
@@ -220,7 +222,7 @@ def _tree(search: WalkSearch, trial: float, stop: Callable[[], bool], solved: li
     return None
 
 
-def _node_flows(search: WalkSearch, node: Branching, units: list[int],
+def _node_flows(search: WalkSearch, node: Branching, units: list[float],
                 stop: Callable[[], bool]) -> dict[Arc, float] | None:
     """The row-arc flows of a point of the node's LP, or None when the certificate proves it empty."""
     pricers = search.pricers_with(node.edit)
@@ -229,7 +231,8 @@ def _node_flows(search: WalkSearch, node: Branching, units: list[int],
     master.add(columns)
 
     def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
-        return price_walks(pricers, search.leader, units, point, prize, duals, stop)
+        return price_walks(pricers, search.leader, units, point, prize, duals, stop,
+                           in_seconds=search.in_seconds)
 
     def keep(walks: Walks) -> None:
         columns.extend(walks)

@@ -327,7 +327,8 @@ def _route_bound(run: _Solve) -> RoutingResult | None:
     """The route LP bound of :mod:`.route_bound`, searched up to the best plan's V, for
     :data:`.route_bound.ROUTE_BOUND_SHARE` of the time left (at most :data:`.route_bound.ROUTE_BOUND_MAX_S`):
     after the first plans, so it never delays them. Up to :data:`.branch_price.BRANCH_PRICE_MAX_ROWS` rows,
-    where a proof is within reach, it goes on over finer grids (eq. 58) while its time lasts. Raises the
+    where a proof is within reach, it goes on with the walks in seconds (eq. 59; with a landing interval over
+    finer grids, eq. 58) while its time lasts. Raises the
     bound of the solve (never lowers it) and ends the solve (min-max) when the best plan meets it within
     the gap, or, with landing slots, when an exact stage has settled the plan (:attr:`_Solve.settled`:
     nothing later would better it)."""

@@ -50,9 +50,18 @@ as the time allows). The answer is the larger of the two bounds, so it is never 
 generation, Wentges smoothing, walks kept from earlier trials) changes the speed only: no step of the
 proof depends on them.
 
-**Grid refinement (eq. 58).** The floors let through a walk of n steps whose flight exceeds its cap by up
+**Walks in seconds (eq. 59).** The floors let through a walk of n steps whose flight exceeds its cap by up
 to n·δ, so the LP's threshold can sit a few δ below the optimum, and so can every node's LP of a
-branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on over
+branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on with
+the walks of :mod:`.exact_walks`: elementary, each within its cap in seconds, found by a search that the
+grid's DP only bounds (eq. 59). That Ω_k holds every tour and is a subset of the grid's, so its certificate
+is the one above and stronger. Its first trial is T = V*/(1 + :data:`.budget.TOLERANCE`) for the plan's V*:
+proven, the plan is optimal. Else it bisects from the bound proven so far up to there, to
+:data:`REFINED_BISECTION_GAP`. A slot whose search does not end (:data:`.exact_walks.NODE_LIMIT`) is priced
+on the grid, an upper bound on its price in seconds as well.
+
+**Grid refinement (eq. 58).** The landing positions of eq. 57 are priced on grids only. With ``refine`` and
+a landing interval, the search goes on instead over
 grids of δ' = δ/4 and δ/16 (:data:`REFINE_FACTOR`, while the DP stays within :data:`FINE_CELLS`), each
 bisecting from the bound proven so far up to the plan. Every grid's certificate is the one above, so each
 T it proves is a valid bound. Where the caps set the grids (δ = 4δ'), a finer grid is never weaker:
@@ -106,6 +115,7 @@ import numpy as np
 
 from .bounds import count_bounds, mission_lower_bound
 from .budget import TOLERANCE
+from .exact_walks import prized_walks
 from .graph import row_count
 from .held_karp import PassLegs
 from .instance import RoutingInstance
@@ -186,7 +196,7 @@ class Pricer:
     that every predecessor (τ − u) reads a row; a step longer than ``limit`` reads the padding."""
 
     def __init__(self, passes: Passes, delta: float, limit: int):
-        self.limit, self.pad = limit, limit + 2
+        self.passes, self.delta, self.limit, self.pad = passes, delta, limit, limit + 2
         self.start = _units(passes.start, delta, limit + 1)
         self.step = np.minimum(_units(passes.step, delta, limit + 1), limit + 1)       # (P', P)
         self.home = _units(passes.home, delta, limit + 1)
@@ -223,8 +233,13 @@ class Pricer:
         route = np.asarray(passes, dtype=np.int64)
         return int(self.start[route[0]] + self.step[route[:-1], route[1:]].sum() + self.home[route[-1]])
 
+    def seconds_of(self, passes: tuple[int, ...]) -> float:
+        """The flight of the walk over ``passes``, in seconds."""
+        route, legs = np.asarray(passes, dtype=np.int64), self.passes
+        return float(legs.start[route[0]] + legs.step[route[:-1], route[1:]].sum() + legs.home[route[-1]])
+
     def walks(self, tables: tuple[np.ndarray, ...], cap_units: int,
-              prize: np.ndarray) -> list[tuple[tuple[int, ...], int]]:
+              prize: np.ndarray) -> list[tuple[tuple[int, ...], float]]:
         """[(passes in flight order, units)] of the best walks by distinct last pass within ``cap_units``
         (their prize is :meth:`prices`' business)."""
         best, ends = tables[0], cap_units - self.home
@@ -238,9 +253,13 @@ class Pricer:
         return [(self.walk(tables, tau, p, prize), tau + int(self.home[p]))
                 for _, tau, p in found[:COLUMNS_PER_SLOT]]
 
+    def within(self, tables: tuple[np.ndarray, ...]) -> np.ndarray:
+        """(limit + 1, P) the best prize of a walk ending with pass p within τ units."""
+        return np.maximum.accumulate(tables[0][self.pad:], axis=0)
+
     def prices(self, tables: tuple[np.ndarray, ...], caps: np.ndarray) -> np.ndarray:
         """(len(caps),) the best prize of a walk within each of these caps in units (−inf: none)."""
-        best = np.maximum.accumulate(tables[0][self.pad:], axis=0)             # best within τ units
+        best = self.within(tables)
         ends = np.asarray(caps)[:, None] - self.home[None, :]
         read = best[np.clip(ends, 0, self.limit), np.arange(len(self.home))[None, :]]
         return np.where(ends >= 0, read, -inf).max(axis=1, initial=-inf)
@@ -335,8 +354,9 @@ class PricingStopped(Exception):
     """The caller asked to stop, or the time is up."""
 
 
-Walks = list[tuple[int, tuple[int, ...], np.ndarray, int]]
-"""Walks found: (slot index, passes in flight order, visits per row, units)."""
+Walks = list[tuple[int, tuple[int, ...], np.ndarray, float]]
+"""Walks found: (slot index, passes in flight order, visits per row, size: units on the grid, or seconds
+(:attr:`WalkSearch.in_seconds`))."""
 
 
 class RestrictedMaster:
@@ -372,7 +392,7 @@ class RestrictedMaster:
             where = np.nonzero(visits)[0]
             first_late = self.rows + self.slots
             late = [] if self.positions is None else \
-                range(first_late, first_late + earliest(self.positions[slot], units))
+                range(first_late, first_late + earliest(self.positions[slot], int(units)))
             index = np.concatenate((where, [self.rows + slot], late)).astype(np.int32)
             starts.append(filled)
             indices.append(index)
@@ -459,6 +479,8 @@ class RouteBound:
     """The bound is that of the walks without 2-cycles (:class:`PairPricer`), not only the plain walks'."""
     refined: int = 0
     """Finer grids (``refine``) whose bisection ended."""
+    in_seconds: bool = False
+    """The search in seconds (``refine``, eq. 59) ended: at the best plan, or by its bisection."""
 
 
 def route_lower_bound(instance: RoutingInstance, upper_s: float, lower_s: float | None = None,
@@ -486,12 +508,17 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
 
     figures = [known, 0, 0, 0, 0]                 # bound, trials, certified, columns, phases ended
     counts = _counts(instance) if counted_interval(instance.landing_interval_s) > 0 else None
+    in_seconds = False
     try:
         for pairs in (False, True):               # the plain walks first (quicker), then without 2-cycles
             search = WalkSearch(instance, float(upper_s), stop, pairs)
             _bisect(search, figures, float(upper_s), on_bound, counts)
             figures[4] += 1
-        for steps in _finer_grids(search.rows) if refine else ():
+        if refine and counts is None:
+            _search_in_seconds(WalkSearch(instance, float(upper_s), stop, True, seed=search.pool,
+                                          in_seconds=True), figures, float(upper_s), on_bound)
+            in_seconds = True
+        for steps in _finer_grids(search.rows) if refine and counts is not None else ():
             search = WalkSearch(instance, float(upper_s), stop, True, steps, search.pool)
             _bisect(search, figures, float(upper_s), on_bound, counts, REFINED_BISECTION_GAP)
             figures[4] += 1
@@ -499,7 +526,17 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
         pass
     bound, trials, certified, columns, phases = figures
     return RouteBound(max(bound, known), known, int(trials), int(certified), int(columns), phases >= 2,
-                      phases >= 2, max(0, int(phases) - 2))
+                      phases >= 2, max(0, int(phases) - 2), in_seconds)
+
+
+def _search_in_seconds(search: WalkSearch, figures: list, upper: float,
+                       on_bound: Callable[[float], None] | None) -> None:
+    """The LP over the walks of eq. 59: first at T = ``upper``/(1 + :data:`.budget.TOLERANCE`), which proves
+    the plan of V = ``upper`` optimal; else bisected from ``figures[0]`` up to there, to
+    :data:`REFINED_BISECTION_GAP`."""
+    top = upper / (1 + TOLERANCE)
+    if top > figures[0] and not _tried(search, figures, top, on_bound, None):
+        _bisect(search, figures, top, on_bound, None, REFINED_BISECTION_GAP)
 
 
 def _finer_grids(rows: int) -> list[int]:
@@ -528,15 +565,23 @@ def _bisect(search: WalkSearch, figures: list, high: float, on_bound: Callable[[
     is proven when it is for each m."""
     while high - figures[0] > width * high:
         trial = 0.5 * (figures[0] + high)
-        figures[1] += 1
-        columns = search.columns
-        if _certified(search, trial, counts):
-            figures[0], figures[2] = trial, figures[2] + 1
-            if on_bound is not None:
-                on_bound(trial)
-        else:
+        if not _tried(search, figures, trial, on_bound, counts):
             high = trial
-        figures[3] += search.columns - columns
+
+
+def _tried(search: WalkSearch, figures: list, trial: float, on_bound: Callable[[float], None] | None,
+           counts: dict[int, float] | None) -> bool:
+    """Whether V > ``trial`` is proven (:func:`_certified`), counted in ``figures``, whose bound it raises
+    (and ``on_bound`` hears) when it is."""
+    figures[1] += 1
+    columns = search.columns
+    proven = _certified(search, trial, counts)
+    figures[3] += search.columns - columns
+    if proven:
+        figures[0], figures[2] = trial, figures[2] + 1
+        if on_bound is not None:
+            on_bound(trial)
+    return proven
 
 
 def _certified(search: WalkSearch, trial: float, counts: dict[int, float] | None) -> bool:
@@ -556,11 +601,14 @@ def _certified(search: WalkSearch, trial: float, counts: dict[int, float] | None
 class WalkSearch:
     """The column generation of one instance at any trial T ≤ ``upper``: one grid δ per times class (set
     by the largest cap at ``upper``, so a walk keeps its units from trial to trial) and one pool of the
-    walks found, each handed to the master of every later trial whose cap it fits."""
+    walks found, each handed to the master of every later trial whose cap it fits. With ``in_seconds``
+    the walks priced are those of eq. 59 (elementary, within their caps in seconds: the grid only bounds
+    their search), and a walk's size in the pool is its flight in seconds instead of its units."""
 
     def __init__(self, instance: RoutingInstance, upper: float, stop: Callable[[], bool], pairs: bool,
-                 steps: int = GRID_STEPS, seed: Walks | None = None):
+                 steps: int = GRID_STEPS, seed: Walks | None = None, in_seconds: bool = False):
         self.instance, self.stop, self.columns, self.pairs = instance, stop, 0, pairs
+        self.in_seconds = in_seconds
         self.rows = row_count(instance.node_count)
         count = instance.uav_count if instance.uav_count is not None else instance.slot_count
         self.slots = list(range(count))
@@ -573,10 +621,24 @@ class WalkSearch:
         """By times class, δ and the DP's limit in units."""
         self._set_grids(times, self._caps(upper), steps)
         self.pricers = self.pricers_with(lambda passes: passes)
-        self.pool: Walks = [(slot, passes, visits, self.pricers[self.leader[slot]][0].units_of(passes))
+        self.pool: Walks = [(slot, passes, visits, self.size_of(slot, passes))
                             for slot, passes, visits, _ in seed or ()]
-        """(slot index, passes, visits per row, units) of every walk found so far (``seed``'s walks first,
-        their units counted on this search's grid)."""
+        """(slot index, passes, visits per row, size: :meth:`size_of`) of every walk found so far
+        (``seed``'s walks first, their sizes counted again by this search)."""
+
+    def size_of(self, slot: int, passes: tuple[int, ...]) -> float:
+        """What a walk of ``slot`` over ``passes`` holds of its cap: its units on this search's grid, or
+        ``in_seconds`` its flight."""
+        pricer = self.pricers[self.leader[slot]][0]
+        return pricer.seconds_of(passes) if self.in_seconds else pricer.units_of(passes)
+
+    def limits(self, trial: float) -> list[float]:
+        """Per slot index, the cap c_k(T) at T = ``trial`` on the measure of :meth:`size_of` (−1: the slot
+        flies nothing)."""
+        if not self.in_seconds:
+            return [float(units) for units in self.cap_units(trial)]
+        return [cap if leader in self.pricers and cap > 0 else -1.0
+                for cap, leader in zip(self._caps(trial), self.leader)]
 
     def _caps(self, trial: float) -> list[float]:
         inst = self.instance
@@ -628,13 +690,15 @@ class WalkSearch:
         plans of exactly that many UAVs."""
         exact = count is not None
         used_slots = len(self.slots) if count is None else count
-        units, positions = self.cap_units(trial)[:used_slots], self.position_units(trial, count)
+        units, positions = self.limits(trial)[:used_slots], self.position_units(trial, count)
+        if positions is not None and self.in_seconds:
+            raise ValueError("landing positions (eq. 57) are priced on the grid only")
         master = RestrictedMaster(self.rows, used_slots, exact, positions)
         master.add([walk for walk in self.pool if walk[0] < used_slots and walk[3] <= units[walk[0]]])
 
         def price(point: np.ndarray, prize: np.ndarray, duals: np.ndarray) -> tuple[float, Walks]:
             return price_walks(self.pricers, self.leader[:used_slots], units, point, prize, duals, self.stop,
-                               exact, positions)
+                               exact, positions, self.in_seconds)
 
         def keep(walks: Walks) -> None:
             self.pool += walks
@@ -643,16 +707,17 @@ class WalkSearch:
         return generate_columns(master, price, self.stop, keep) == PROVEN
 
 
-def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], units: list[int],
+def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], units: list[float],
                 point: np.ndarray, prize: np.ndarray, duals: np.ndarray, stop: Callable[[], bool],
-                exact: bool = False, positions: list[list[int]] | None = None) -> tuple[float, Walks]:
+                exact: bool = False, positions: list[list[int]] | None = None,
+                in_seconds: bool = False) -> tuple[float, Walks]:
     """The certificate's value Σ π − Σ max(0, price_k) (with ``exact``, every slot flying,
     − Σ max(−1, price_k); with ``positions`` (eq. 57), Σ π + Σ_t (m − t)ζ_t
     − Σ max(−1, max_j (price_kj + Z_j)), Z_j = ζ_1 + … + ζ_j) at the point ``point`` = (π, ζ),
     and the walks best there of positive reduced cost at the master's duals (its point ``prize``,
-    ``duals``): (slot index, passes, visits, units). ``pricers`` by times class (its leader slot),
-    ``leaders`` and ``units`` (⌊c_k/δ⌋, −1 for none) per slot index, ``positions`` per slot index each
-    position's units."""
+    ``duals``): (slot index, passes, visits, size). ``pricers`` by times class (its leader slot),
+    ``leaders`` and ``units`` (⌊c_k/δ⌋, or ``in_seconds`` c_k in seconds (eq. 59); −1 for none) per slot
+    index, ``positions`` per slot index each position's units."""
     late = 0 if positions is None else len(units) - 1
     rows = len(point) - late
     pi, value, found = point[:rows], float(point[:rows].sum()), []
@@ -664,18 +729,39 @@ def price_walks(pricers: dict[int, tuple[Pricer, float]], leaders: list[int], un
     per_pass = np.repeat(pi, 2)
     tables = {leader: pricer.table(per_pass, stop) for leader, (pricer, _) in pricers.items()}
     least = -1.0 if exact or positions is not None else 0.0     # the largest −μ_k: 1 if the slot must fly
-    for index, (cap_units, leader) in enumerate(zip(units, leaders)):
-        if cap_units < 0:
+    for index, (cap, leader) in enumerate(zip(units, leaders)):
+        if cap < 0:
             value -= least
             continue
         pricer = pricers[leader][0]
-        caps = [cap_units] if positions is None else positions[index]
-        gains = pricer.prices(tables[leader], np.array(caps)) + charge
-        value -= max(least, float(gains.max()))
-        for passes, used in pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass):
+        if in_seconds:
+            gain, walks = _priced_in_seconds(pricer, tables[leader], per_pass, cap, least, stop)
+        else:
+            caps = [int(cap)] if positions is None else positions[index]
+            gains = pricer.prices(tables[leader], np.array(caps)) + charge
+            gain = float(gains.max())
+            walks = pricer.walks(tables[leader], int(caps[int(np.argmax(gains))]), per_pass)
+        value -= max(least, gain)
+        for passes, size in walks:
             visits = visits_of(passes, rows)
             reduced = float(visits @ prize[:rows]) + duals[rows + index] + \
-                float(master_charge[0 if positions is None else earliest(caps, used)])
+                float(master_charge[0 if positions is None else earliest(positions[index], int(size))])
             if reduced > CERTIFY:
-                found.append((index, passes, visits, used))
+                found.append((index, passes, visits, size))
     return value, found
+
+
+def _priced_in_seconds(pricer: Pricer, tables: tuple[np.ndarray, ...], prize: np.ndarray, cap_s: float,
+                       least: float, stop: Callable[[], bool]
+                       ) -> tuple[float, list[tuple[tuple[int, ...], float]]]:
+    """(price_k over the walks of eq. 59 within ``cap_s`` seconds (or an upper bound on it: the grid's, when
+    the search in seconds did not end), those best walks with their flights) at the pass prizes ``prize``."""
+    search = prized_walks(pricer.passes, pricer.within(tables), pricer.delta, prize, cap_s, least,
+                          COLUMNS_PER_SLOT, stop)
+    walks = [(passes, flight) for _, passes, flight in search.walks]
+    if search.complete:
+        return search.best, walks
+    if stop():
+        raise PricingStopped()
+    units = floor(cap_s / pricer.delta * (1 + _FLOOR))
+    return float(pricer.prices(tables, np.array([units]))[0]), walks
