@@ -9,9 +9,10 @@ eqs. 13–14 on):
   of that plan's V and the "ours V" of bench/REPORT.md (the pipeline at 60 s; a plan validated there);
 - **comb.**: bounds.mission_lower_bound and its time;
 - **route**: route_bound_details searched up to the best known V, stopped at ``--limit`` seconds, on
-  instances of up to 40 rows (branch_price.BRANCH_PRICE_MAX_ROWS) with the finer grids of eq. 58 as the
-  pipeline searches them; its time, trials, certified trials, columns, and whether the bisection ended
-  (and on how many finer grids);
+  instances of up to 40 rows (branch_price.BRANCH_PRICE_MAX_ROWS) with the walks in seconds of eq. 59
+  (with a landing interval the finer grids of eq. 58) as the pipeline searches them; its time, trials,
+  certified trials, columns, and whether the bisection ended (and whether in seconds, or on how many finer
+  grids);
 - **pipeline** (with ``--pipeline S``, on the instances above 20 rows): solve_by_pipeline at S seconds,
   its V, bound and gap, which now include the route bound stage.
 
@@ -131,7 +132,8 @@ def bound_cells(record: dict) -> list[str]:
             f"{best:.1f}", f"{record['comb']:.1f}", f"{100 * gap(best, record['comb']):.2f} %",
             f"{record['comb_s']:.3f}", f"{record['route']:.1f}", f"{100 * gap(best, record['route']):.2f} %",
             f"{record['route_s']:.2f}", f"{d.trials}/{d.certified}", str(d.columns),
-            ("yes" if d.complete else "no") + (f", {d.refined} finer" if d.refined else "")]
+            ("yes" if d.complete else "no") + (f", {d.refined} finer" if d.refined else "")
+            + (", in seconds" if d.in_seconds else "")]
 
 
 def pipe_cells(record: dict) -> list[str]:
@@ -174,7 +176,7 @@ def write(limit: float, heuristic_s: float, pipeline_s: float | None) -> None:
         "plan = heuristic V after the heuristic's seconds; "
         "best = lower of plan and bench/REPORT.md's ours V; "
         "comb. = bounds.mission_lower_bound; route = route_bound_details up to best (to 40 rows with the "
-        "finer grids of eq. 58); trials/cert. = trial "
+        "walks in seconds of eq. 59, with landing slots the finer grids of eq. 58); trials/cert. = trial "
         "times tested / proven V > T; gaps against best; times in s.", "",
     ]
     head = ["instance", "R", "M", "plan V", "best V", "comb.", "comb. gap", "comb. s", "route", "route gap",
@@ -315,8 +317,9 @@ def write_turn(limit: float, heuristic_s: float, pipeline_s: float | None) -> No
              "", "## Per instance", "",
              "battery × = the batteries ÷ the instance's own; plan = heuristic V after the heuristic's "
              "seconds; best = lower of plan and the pipeline's V; comb. = bounds.mission_lower_bound; "
-             "route = route_bound_details up to best (to 40 rows with the finer grids of eq. 58); "
-             "comb./route gaps against best; pipeline gap = its own (V − LB) / V, its GAP; s to 2 %, "
+             "route = route_bound_details up to best (to 40 rows with the walks in seconds of eq. 59, "
+             "with landing slots the finer grids of eq. 58); comb./route gaps against best; "
+             "pipeline gap = its own (V − LB) / V, its GAP; s to 2 %, "
              "s to plan, s to LB = seconds from the call until its "
              "on_progress reported a gap ≤ 2 %, its final plan, its final bound; times in s.", ""]
     head = ["instance", "R", "M", "battery ×", "plan V", "best V", "comb.", "comb. gap", "comb. s", "route",
