@@ -86,8 +86,8 @@ def test_the_bounds_with_landing_slots_stay_below_the_best_spaced_plan_and_above
     assert route_lower_bound(unspaced, upper) <= bound * (1 + 1e-4)     # both bisect to 1e-4 of T
 
 
-def test_with_landing_slots_the_refined_search_goes_on_over_finer_grids():
-    # the landing positions (eq. 57) are priced on grids only: the refined search keeps its finer grids of
+def test_with_landing_slots_the_refined_search_ends_on_the_finer_grids():
+    # the landing positions (eq. 57) are priced on grids only: the refined search ends with its finer grids of
     # eq. 58 there, each no weaker than the one before and none above the best spaced plan
     rng = np.random.default_rng(1)
     times, delays, batteries = rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4)

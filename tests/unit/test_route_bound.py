@@ -78,7 +78,7 @@ def test_the_route_bound_never_exceeds_the_optimum_and_never_falls_below_the_com
     refined = route_lower_bound(instance, upper, refine=True)
     assert refined >= bound >= combinatorial
     assert refined <= optimum * (1 + SLACK)
-    if optimum < inf:             # searched from the optimum itself: its first trial in seconds is just below it
+    if optimum < inf:          # searched from the optimum itself: its first trial in seconds is just below it
         assert route_lower_bound(instance, optimum, refine=True) <= optimum * (1 + SLACK)
 
 
@@ -111,14 +111,14 @@ def test_the_route_bound_sees_far_rows_the_work_totals_miss():
 
 
 def test_the_search_in_seconds_lifts_the_bound_the_floors_of_the_first_grid_hold_down():
-    # the instance above: on the first grid (δ = 0.5 s) the LP stops 1.4 s below the optimum; priced in
-    # seconds (eq. 59) it closes all but a thousandth of a second of it (its bisection's width), and never
-    # passes it
+    # the instance above: on the first grid (δ = 0.5 s) the LP stops 1.4 s below the optimum; after the finer
+    # grids, priced in seconds (eq. 59), it closes all but a thousandth of a second of it (its bisection's
+    # width), and never passes it
     rng = np.random.default_rng(1)
     instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 13, 13)), np.array([0.0, 10.0]), np.full(2, 1e4))
     first, optimum = route_bound_details(instance, 1000.0), partition_optimum(instance)
     refined = route_bound_details(instance, 1000.0, refine=True)
-    assert not first.in_seconds and refined.in_seconds and refined.refined == 0
+    assert not first.in_seconds and refined.in_seconds and refined.refined >= 2
     assert first.bound < optimum - 1.0
     assert optimum - 0.002 < refined.bound <= optimum * (1 + SLACK)
 
@@ -129,7 +129,8 @@ def test_the_search_in_seconds_proves_an_optimal_plan_optimal_where_the_grid_can
     rng = np.random.default_rng(0)
     instance = RoutingInstance(rng.uniform(5.0, 50.0, (2, 11, 11)), np.array([0.0, 10.0]), np.full(2, 1e4))
     optimum = partition_optimum(instance)
-    grid, seconds = route_bound_details(instance, optimum), route_bound_details(instance, optimum, refine=True)
+    grid = route_bound_details(instance, optimum)
+    seconds = route_bound_details(instance, optimum, refine=True)
     assert grid.bound < optimum - 0.05
     assert seconds.bound == pytest.approx(optimum / (1 + TOLERANCE), rel=1e-12)
 

@@ -50,18 +50,9 @@ as the time allows). The answer is the larger of the two bounds, so it is never 
 generation, Wentges smoothing, walks kept from earlier trials) changes the speed only: no step of the
 proof depends on them.
 
-**Walks in seconds (eq. 59).** The floors let through a walk of n steps whose flight exceeds its cap by up
+**Grid refinement (eq. 58).** The floors let through a walk of n steps whose flight exceeds its cap by up
 to n·δ, so the LP's threshold can sit a few δ below the optimum, and so can every node's LP of a
-branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on with
-the walks of :mod:`.exact_walks`: elementary, each within its cap in seconds, found by a search that the
-grid's DP only bounds (eq. 59). That Ω_k holds every tour and is a subset of the grid's, so its certificate
-is the one above and stronger. Its first trial is T = V*/(1 + :data:`.budget.TOLERANCE`) for the plan's V*:
-proven, the plan is optimal. Else it bisects from the bound proven so far up to there, to
-:data:`REFINED_BISECTION_GAP`. A slot whose search does not end (:data:`.exact_walks.NODE_LIMIT`) is priced
-on the grid, an upper bound on its price in seconds as well.
-
-**Grid refinement (eq. 58).** The landing positions of eq. 57 are priced on grids only. With ``refine`` and
-a landing interval, the search goes on instead over
+branch-and-price on that grid. With ``refine``, once both bisections have ended, the search goes on over
 grids of δ' = δ/4 and δ/16 (:data:`REFINE_FACTOR`, while the DP stays within :data:`FINE_CELLS`), each
 bisecting from the bound proven so far up to the plan. Every grid's certificate is the one above, so each
 T it proves is a valid bound. Where the caps set the grids (δ = 4δ'), a finer grid is never weaker:
@@ -70,6 +61,15 @@ T it proves is a valid bound. Where the caps set the grids (δ = 4δ'), a finer 
 
 so a walk within the cap on δ' is within it on δ: Ω_k(T) on δ' ⊆ Ω_k(T) on δ. The walks found on the
 coarser grid are handed on with their units counted again on the finer one.
+
+**Walks in seconds (eq. 59).** No grid removes the floors' slack; after the finest grid (without a landing
+interval: the landing positions of eq. 57 are priced on grids only) the search goes on with the walks of
+:mod:`.exact_walks`: elementary, each within its cap in seconds, found by a search that the finest grid's
+DP only bounds (eq. 59). That Ω_k holds every tour and is a subset of every grid's, so its certificate is
+the one above and no weaker. Its first trial is T = V*/(1 + :data:`.budget.TOLERANCE`) for the plan's V*:
+proven, the plan is optimal. Else it bisects from the bound proven so far up to there, to
+:data:`REFINED_BISECTION_GAP`. A slot whose search does not end (:data:`.exact_walks.NODE_LIMIT`) is priced
+on that grid, an upper bound on its price in seconds as well.
 
 **Landing slots (eq. 57).** With a landing interval Δ (:mod:`.landing`) the caps use d_k without its
 landing offset, and the LP is solved for each count m of UAVs apart (the count bound B(m) of :mod:`.bounds`
@@ -514,14 +514,15 @@ def route_bound_details(instance: RoutingInstance, upper_s: float, lower_s: floa
             search = WalkSearch(instance, float(upper_s), stop, pairs)
             _bisect(search, figures, float(upper_s), on_bound, counts)
             figures[4] += 1
-        if refine and counts is None:
-            _search_in_seconds(WalkSearch(instance, float(upper_s), stop, True, seed=search.pool,
-                                          in_seconds=True), figures, float(upper_s), on_bound)
-            in_seconds = True
-        for steps in _finer_grids(search.rows) if refine and counts is not None else ():
+        steps = GRID_STEPS
+        for steps in _finer_grids(search.rows) if refine else ():
             search = WalkSearch(instance, float(upper_s), stop, True, steps, search.pool)
             _bisect(search, figures, float(upper_s), on_bound, counts, REFINED_BISECTION_GAP)
             figures[4] += 1
+        if refine and counts is None:
+            _search_in_seconds(WalkSearch(instance, float(upper_s), stop, True, steps, search.pool,
+                                          in_seconds=True), figures, float(upper_s), on_bound)
+            in_seconds = True
     except PricingStopped:
         pass
     bound, trials, certified, columns, phases = figures
