@@ -20,15 +20,20 @@ from uavcoverage.plugin.core.routing.route_bound import PairPricer, Passes, rout
 KEEP = 4
 
 
+def flight_of(passes: Passes, route: tuple[int, ...]) -> float:
+    """The legs of ``route`` summed: base into its first pass, pass to pass, its last pass home."""
+    legs = [passes.start[route[0]], *(passes.step[a, b] for a, b in zip(route, route[1:])),
+            passes.home[route[-1]]]
+    return float(sum(legs))
+
+
 def every_walk(passes: Passes, rows: int):
     """(passes, flight) of every elementary walk: base, rows in some order each one way, home."""
     for count in range(1, rows + 1):
         for order in permutations(range(rows), count):
             for ways in product((0, 1), repeat=count):
                 route = tuple(2 * r + o for r, o in zip(order, ways))
-                legs = [passes.start[route[0]], *(passes.step[a, b] for a, b in zip(route, route[1:])),
-                        passes.home[route[-1]]]
-                yield route, float(sum(legs))
+                yield route, flight_of(passes, route)
 
 
 @st.composite
@@ -63,10 +68,8 @@ def test_the_search_finds_the_best_elementary_walks_within_the_cap(pricing):
     assert [value for value, _, _ in found.walks] == pytest.approx(above[:KEEP], abs=1e-9)
     for value, route, flight in found.walks:
         flown = [p // 2 for p in route]
-        legs = [passes.start[route[0]], *(passes.step[a, b] for a, b in zip(route, route[1:])),
-                passes.home[route[-1]]]
         assert len(set(flown)) == len(flown)
-        assert flight == pytest.approx(sum(legs)) and flight <= cap
+        assert flight == pytest.approx(flight_of(passes, route)) and flight <= cap
         assert value == pytest.approx(float(prize[list(route)].sum()))
 
 

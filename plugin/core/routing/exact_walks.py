@@ -90,7 +90,7 @@ def prized_walks(passes: Passes, within: np.ndarray, delta: float, prize: np.nda
     last = bound(cap_s - passes.home)
     stack: list[tuple[float, int, float, float, tuple[int, ...]]] = [
         (float(last[p]), int(p), float(passes.home[p]), float(prize[p]), (int(p),))
-             for p in np.argsort(last) if last[p] > floor]
+        for p in np.argsort(last) if last[p] > floor]
     suffixes = 0
     while stack:
         promise, p, after, gained, suffix = stack.pop()
